@@ -1,0 +1,90 @@
+"""Input checks shared by every public function: one place that turns user input into float arrays.
+
+Each check names the argument, the offending value (and its index in an array), and what is
+valid. Nothing is clamped: bad input raises.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .errors import InvalidInputError, OutOfRangeError
+from .units import magnitude
+
+_SIGNS = {
+    "any": (None, "any finite number"),
+    "nonnegative": (0.0, ">= 0"),
+    "positive": (0.0, "> 0"),
+}
+
+
+def _describe_bad(arr: np.ndarray, bad: np.ndarray) -> str:
+    if arr.ndim == 0:
+        return repr(float(arr))
+    index = np.unravel_index(int(np.argmax(bad)), arr.shape)
+    where = index[0] if len(index) == 1 else index
+    return f"{float(arr[index])!r} at index {where}"
+
+
+def as_array(name: str, value: Any, unit: str, sign: str = "any") -> np.ndarray:
+    """Return ``value`` as a float64 array, checked to be finite and of the given sign.
+
+    ``unit`` is the SI unit the caller works in (a pint quantity is converted to it and stripped);
+    ``sign`` is ``"any"``, ``"nonnegative"`` or ``"positive"``.
+    """
+    raw = magnitude(value, unit)
+    try:
+        arr = np.asarray(raw, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInputError(
+            f"{name} must be a number or an array of numbers [{unit}], got {value!r}"
+        ) from None
+    finite = np.isfinite(arr)
+    if not finite.all():
+        raise InvalidInputError(
+            f"{name} must be finite [{unit}], got {_describe_bad(arr, ~finite)}"
+        )
+    if sign != "any":
+        bad = arr < 0 if sign == "nonnegative" else arr <= 0
+        if bad.any():
+            raise OutOfRangeError(
+                f"{name} must be {_SIGNS[sign][1]} [{unit}], got {_describe_bad(arr, bad)}"
+            )
+    return arr
+
+
+def in_range(name: str, arr: np.ndarray, unit: str, low: float, high: float) -> np.ndarray:
+    """Raise :class:`OutOfRangeError` unless every element lies in ``[low, high]``."""
+    bad = (arr < low) | (arr > high)
+    if bad.any():
+        raise OutOfRangeError(
+            f"{name} must lie in [{low:g}, {high:g}] {unit}, got {_describe_bad(arr, bad)}"
+        )
+    return arr
+
+
+def broadcast(**arrays: np.ndarray) -> list[np.ndarray]:
+    """Broadcast named arrays together; a shape mismatch names every argument and its shape."""
+    try:
+        return list(np.broadcast_arrays(*arrays.values()))
+    except ValueError:
+        shapes = ", ".join(f"{k} {np.shape(v)}" for k, v in arrays.items())
+        raise InvalidInputError(
+            f"arguments cannot be broadcast together: {shapes}; give scalars or arrays of one shape"
+        ) from None
+
+
+def result(out: np.ndarray) -> Any:
+    """A 0-d result as a Python float, anything else as the array."""
+    out = np.asarray(out)
+    return float(out) if out.ndim == 0 else out
+
+
+def choice(name: str, value: Any, choices) -> Any:
+    """Return ``value`` if it is one of ``choices``, else raise naming the valid choices."""
+    if value not in choices:
+        valid = ", ".join(repr(c) for c in choices)
+        raise InvalidInputError(f"{name} must be one of {valid}, got {value!r}")
+    return value

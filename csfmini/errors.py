@@ -1,0 +1,47 @@
+"""Exceptions of csfmini.
+
+Every exception subclasses a built-in (``KeyError`` for a lookup the catalog cannot answer,
+``ValueError`` for a value it cannot accept), so ``except ValueError`` keeps working, and every
+message names the argument, the value that came, and what is valid.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "CatalogError",
+    "ModelRequiredError",
+    "InvalidCodeError",
+    "InvalidInputError",
+    "OutOfRangeError",
+    "DutyCycleError",
+]
+
+
+class CatalogError(KeyError):
+    """A table, variant or cell that the catalog does not have.
+
+    ``KeyError`` quotes its message with ``repr``; this class prints it as written.
+    """
+
+    def __str__(self) -> str:
+        return str(self.args[0]) if self.args else ""
+
+
+class ModelRequiredError(CatalogError):
+    """A property of a partial ordering code that depends on the part the code lacks."""
+
+
+class InvalidCodeError(ValueError):
+    """An ordering code, size, ratio or model that the catalog does not make."""
+
+
+class InvalidInputError(ValueError):
+    """A numeric argument that is NaN, infinite, of the wrong sign or of the wrong shape."""
+
+
+class OutOfRangeError(InvalidInputError):
+    """A value outside the range that a table, curve or formula covers."""
+
+
+class DutyCycleError(InvalidInputError):
+    """A duty cycle whose phases cannot be evaluated (names the phase and the field)."""

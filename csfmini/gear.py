@@ -1,0 +1,572 @@
+"""CSF-mini variants: ordering codes, and every catalog value of a variant in SI units.
+
+An ordering code reads ``CSF-<size>-<ratio>[-<model>][-SP]`` (catalog p. 06): sizes 5, 8, 11,
+14; ratios 30, 50, 100 (and 80 for size 14); models ``1U`` (double shaft), ``2XH-F`` (flange
+output), ``2XH-J`` (shaft output). A partial code such as ``CSF-8-100`` or ``CSF-8-100-2XH``
+serves every value that does not depend on the missing part.
+
+>>> g = gear("CSF-14-100-2XH-F")
+>>> g.rated_torque, g.repeated_peak_torque, g.momentary_torque_limit
+(7.8, 28.0, 54.0)
+>>> round(g.stiffness.K1)
+4680
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+from dataclasses import dataclass, fields
+from typing import Iterable
+
+import numpy as np
+import pandas as pd
+
+from . import units
+from .catalog import table
+from .errors import CatalogError, InvalidCodeError, ModelRequiredError
+
+__all__ = [
+    "SIZES", "RATIOS", "MODELS", "Gear", "Stiffness", "OutputBearing", "InputBearing",
+    "gear", "gears",
+]
+
+SIZES: tuple[int, ...] = (5, 8, 11, 14)
+RATIOS: dict[int, tuple[int, ...]] = {5: (30, 50, 100), 8: (30, 50, 100), 11: (30, 50, 100),
+                                      14: (30, 50, 80, 100)}
+MODELS: tuple[str, ...] = ("1U", "2XH-F", "2XH-J")
+_FAMILY = {"1U": "1U", "2XH": "2XH", "2XH-F": "2XH", "2XH-J": "2XH"}
+
+
+@dataclass(frozen=True)
+class Stiffness:
+    """Three-segment torsional stiffness (Tables 14-16), SI.
+
+    Attributes
+    ----------
+    T1, T2 : float
+        Torques where the slope changes [N·m].
+    K1, K2, K3 : float
+        Stiffness below T1, between T1 and T2, above T2 [N·m/rad].
+    """
+
+    T1: float
+    T2: float
+    K1: float
+    K2: float
+    K3: float
+
+    @property
+    def theta1(self) -> float:
+        """Torsion angle at T1 [rad]: T1 / K1."""
+        return self.T1 / self.K1
+
+    @property
+    def theta2(self) -> float:
+        """Torsion angle at T2 [rad]: T1/K1 + (T2 - T1)/K2."""
+        return self.theta1 + (self.T2 - self.T1) / self.K2
+
+
+@dataclass(frozen=True)
+class OutputBearing:
+    """Output bearing (4-point contact ball bearing) of a size, Table 13, SI."""
+
+    pitch_diameter: float  #: dp [m]
+    offset: float  #: R, bearing centre to reference face [m]
+    dynamic_rating: float  #: basic dynamic rated load C [N]
+    static_rating: float  #: basic static rated load C0 [N]
+    allowable_moment: float  #: Mc [N·m]
+    moment_stiffness: float  #: Km [N·m/rad]
+    allowable_radial_load: float  #: at the middle of the output shaft (1U, 2XH-J) [N]
+    allowable_axial_load: float  #: [N]
+
+
+@dataclass(frozen=True)
+class InputBearing:
+    """One of the two deep groove ball bearings of the 1U input shaft, Table 20, SI."""
+
+    designation: str
+    dynamic_rating: float  #: Cr [N]
+    static_rating: float  #: Cor [N]
+
+
+def _valid(values: Iterable) -> str:
+    return ", ".join(str(v) for v in values)
+
+
+def _check_variant(size, ratio, model, code: str | None = None) -> None:
+    where = f"{code!r}: " if code else ""
+    if size not in SIZES:
+        raise InvalidCodeError(f"{where}size {size!r} is not in the catalog; valid sizes: {_valid(SIZES)}")
+    if ratio not in RATIOS[size]:
+        raise InvalidCodeError(
+            f"{where}gear ratio {ratio!r} is not made in size {size}; "
+            f"valid ratios for size {size}: {_valid(RATIOS[size])}"
+        )
+    if model is not None and model not in _FAMILY:
+        raise InvalidCodeError(
+            f"{where}model {model!r} is not a CSF-mini model; valid models: {_valid(MODELS)} "
+            "(or 2XH when the output, F or J, is left open)"
+        )
+
+
+@functools.cache
+def _indexed(name: str, *keys: str) -> pd.DataFrame:
+    return table(name).set_index(list(keys)).sort_index()
+
+
+def _class_key(values: Iterable[int], ratio: int) -> int:
+    """The largest table ratio <= ratio: the rows "50+" or "80 and up" serve higher ratios."""
+    return max(v for v in values if v <= ratio)
+
+
+@dataclass(frozen=True, repr=False)
+class Gear:
+    """One CSF-mini variant (or a partial code) with its catalog values in SI units.
+
+    Parameters
+    ----------
+    size : int
+        Catalog size: 5, 8, 11 or 14.
+    ratio : int
+        Reduction ratio R: 30, 50, 100 (and 80 for size 14).
+    model : str or None
+        ``"1U"``, ``"2XH-F"``, ``"2XH-J"``; ``"2XH"`` when the output is left open; None when
+        the model is left open. Values that depend on the missing part raise
+        :class:`~csfmini.errors.ModelRequiredError`.
+    special : bool
+        The ``-SP`` suffix (customized specification): recorded, the catalog values still served.
+
+    Examples
+    --------
+    >>> Gear(8, 100, "1U").code
+    'CSF-8-100-1U'
+    """
+
+    size: int
+    ratio: int
+    model: str | None = None
+    special: bool = False
+
+    def __post_init__(self):
+        _check_variant(self.size, self.ratio, self.model)
+
+    # -- identity -------------------------------------------------------------------------
+    @property
+    def code(self) -> str:
+        """The ordering code, e.g. ``CSF-14-100-2XH-F`` (partial codes stay partial)."""
+        parts = ["CSF", str(self.size), str(self.ratio)]
+        if self.model:
+            parts.append(self.model)
+        if self.special:
+            parts.append("SP")
+        return "-".join(parts)
+
+    def __repr__(self) -> str:
+        return (
+            f"<Gear {self.code}: rated {self.rated_torque:g} N·m, repeated peak "
+            f"{self.repeated_peak_torque:g} N·m, momentary {self.momentary_torque_limit:g} N·m, "
+            f"max input {self.max_input_speed:g} r/min>"
+        )
+
+    def _need(self, what: str, full: bool = False) -> str:
+        """The model, or raise naming the models that the value depends on."""
+        if self.model is None or (full and self.model == "2XH"):
+            choices = MODELS if self.model is None else ("2XH-F", "2XH-J")
+            raise ModelRequiredError(
+                f"{self.code}: {what} depends on the model; give a full code with one of "
+                f"{_valid(choices)}, e.g. gear('CSF-{self.size}-{self.ratio}-{choices[0]}')"
+            )
+        return self.model
+
+    # -- Table 2 ----------------------------------------------------------------------------
+    @functools.cached_property
+    def _rating(self) -> pd.Series:
+        return _indexed("rating", "size", "ratio").loc[(self.size, self.ratio)]
+
+    @property
+    def rated_torque(self) -> float:
+        """Rated torque Tr at 2000 r/min input [N·m] (Table 2)."""
+        return float(self._rating["rated_torque_Nm"])
+
+    @property
+    def repeated_peak_torque(self) -> float:
+        """Limit for repeated peak torque (start and stop) [N·m] (Table 2)."""
+        return float(self._rating["repeated_peak_torque_Nm"])
+
+    @property
+    def average_torque_limit(self) -> float:
+        """Limit for the average load torque [N·m] (Table 2)."""
+        return float(self._rating["average_torque_limit_Nm"])
+
+    @property
+    def momentary_torque_limit(self) -> float:
+        """Limit for momentary peak torque (collision, emergency stop) [N·m] (Table 2)."""
+        return float(self._rating["momentary_torque_limit_Nm"])
+
+    @property
+    def max_input_speed(self) -> float:
+        """Maximum input speed [r/min] (Table 2)."""
+        return float(self._rating["max_input_speed_rpm"])
+
+    @property
+    def average_input_speed_limit(self) -> float:
+        """Limit for the average input speed [r/min] (Table 2)."""
+        return float(self._rating["average_input_speed_limit_rpm"])
+
+    @property
+    def moment_of_inertia(self) -> float:
+        """Moment of inertia reflected to the wave generator [kg·m²] (Table 2, 1U or 2XH column)."""
+        family = _FAMILY[self._need("the moment of inertia")]
+        return units.from_kgcm2(float(self._rating[f"moment_of_inertia_{family}_kgcm2"]))
+
+    # -- strength -----------------------------------------------------------------------------
+    @property
+    def ratcheting_torque(self) -> float:
+        """Ratcheting torque [N·m] (Table 3)."""
+        return float(_indexed("ratcheting_torque", "size", "ratio").loc[(self.size, self.ratio), "ratcheting_torque_Nm"])
+
+    @property
+    def buckling_torque(self) -> float:
+        """Buckling torque, all ratios [N·m] (catalog p. 08)."""
+        return float(_indexed("buckling_torque", "size").loc[self.size, "buckling_torque_Nm"])
+
+    def rated_life(self, life_basis: str = "L10") -> float:
+        """Rated life Ln of the wave generator [h] (catalog p. 08): L10 7,000 h or L50 35,000 h.
+
+        Examples
+        --------
+        >>> gear("CSF-8-50").rated_life("L50")
+        35000.0
+        """
+        lives = _indexed("rated_life", "series", "life_basis")
+        if ("CSF", life_basis) not in lives.index:
+            raise CatalogError(f"life_basis {life_basis!r} is not in the catalog; valid: 'L10', 'L50'")
+        return float(lives.loc[("CSF", life_basis), "rated_life_h"])
+
+    # -- stiffness and accuracy ----------------------------------------------------------------
+    @property
+    def stiffness_table(self) -> int:
+        """The catalog table of this ratio's stiffness: 14 (1/30), 15 (1/50), 16 (1/80 and up)."""
+        return {30: 14, 50: 15}.get(self.ratio, 16)
+
+    @property
+    def stiffness(self) -> Stiffness:
+        """Three-segment torsional stiffness for this model and ratio (Tables 14-16)."""
+        model = self._need("the torsional stiffness", full=True)
+        row = _indexed("torsional_stiffness", "table", "size", "model").loc[(self.stiffness_table, self.size, model)]
+        return Stiffness(
+            T1=float(row["T1_Nm"]), T2=float(row["T2_Nm"]),
+            K1=float(row["K1_x1e4_Nm_per_rad"]) * 1e4,
+            K2=float(row["K2_x1e4_Nm_per_rad"]) * 1e4,
+            K3=float(row["K3_x1e4_Nm_per_rad"]) * 1e4,
+        )
+
+    @property
+    def hysteresis(self) -> float:
+        """Hysteresis loss, torque 0 to ± rated [rad] (Table 17)."""
+        t = _indexed("hysteresis", "ratio_min", "size")
+        key = _class_key(t.index.get_level_values(0), self.ratio)
+        return float(t.loc[(key, self.size), "hysteresis_x1e-4_rad"]) * 1e-4
+
+    @property
+    def backlash(self) -> float:
+        """Maximum backlash from the Oldham coupling [rad] (Table 18; sizes 8, 11, 14 only)."""
+        t = _indexed("backlash", "ratio", "size")
+        if (self.ratio, self.size) not in t.index:
+            raise CatalogError(
+                f"{self.code}: Table 18 gives no backlash for size {self.size}; it covers sizes 8, 11, 14"
+            )
+        return float(t.loc[(self.ratio, self.size), "backlash_x1e-5_rad"]) * 1e-5
+
+    @property
+    def positioning_accuracy(self) -> float:
+        """Positioning accuracy over one output revolution [rad] (catalog p. 19, equation 18)."""
+        t = _indexed("positioning_accuracy", "ratio_min", "size")
+        key = _class_key(t.index.get_level_values(0), self.ratio)
+        return units.from_arcmin(float(t.loc[(key, self.size), "positioning_accuracy_arcmin"]))
+
+    @property
+    def starting_torque(self) -> float:
+        """Starting torque at the input, maximum at 20 °C [N·m] (typical 1/2 to 1/3 of it)."""
+        t = _indexed("starting_torque", "size", "ratio")
+        return units.from_Ncm(float(t.loc[(self.size, self.ratio), "starting_torque_Ncm"]))
+
+    @property
+    def backdriving_torque(self) -> float:
+        """Backdriving torque at the output, maximum at 20 °C [N·m] (not a holding torque)."""
+        t = _indexed("backdriving_torque", "size", "ratio")
+        return float(t.loc[(self.size, self.ratio), "backdriving_torque_Nm"])
+
+    @property
+    def no_load_running_torque_compensation(self) -> float:
+        """Value added to the ratio-100 no-load running torque curve [N·m] (0 for ratio 100)."""
+        if self.ratio == 100:
+            return 0.0
+        t = _indexed("no_load_running_torque_compensation", "size", "ratio")
+        return units.from_Ncm(float(t.loc[(self.size, self.ratio), "compensation_Ncm"]))
+
+    @property
+    def axial_force_angle(self) -> float:
+        """Angle θ of the wave generator axial force equation [rad]: 32° (1/30), 30° (1/50), 20° (1/80 and up)."""
+        t = _indexed("axial_force", "ratio_min")
+        return float(np.radians(t.loc[_class_key(t.index, self.ratio), "angle_deg"]))
+
+    # -- bearings -----------------------------------------------------------------------------
+    @property
+    def output_bearing(self) -> OutputBearing:
+        """The output bearing of this size (Table 13), SI."""
+        r = _indexed("output_bearing", "size").loc[self.size]
+        return OutputBearing(
+            pitch_diameter=units.from_mm(float(r["pitch_diameter_mm"])),
+            offset=units.from_mm(float(r["offset_mm"])),
+            dynamic_rating=float(r["dynamic_rating_x100N"]) * 100.0,
+            static_rating=float(r["static_rating_x100N"]) * 100.0,
+            allowable_moment=float(r["allowable_moment_Nm"]),
+            moment_stiffness=float(r["moment_stiffness_Nm_per_rad"]),
+            allowable_radial_load=float(r["allowable_radial_load_N"]),
+            allowable_axial_load=float(r["allowable_axial_load_N"]),
+        )
+
+    @property
+    def input_bearings(self) -> tuple[InputBearing, InputBearing]:
+        """Bearings A and B of the 1U input shaft (Table 20); 2XH units have none."""
+        if self._need("the input bearings") != "1U":
+            raise CatalogError(f"{self.code}: only the 1U has an input shaft with bearings (Table 20)")
+        r = _indexed("input_bearings", "size").loc[self.size]
+        return tuple(
+            InputBearing(str(r[f"bearing_{ab}"]), float(r[f"bearing_{ab}_dynamic_rating_N"]),
+                         float(r[f"bearing_{ab}_static_rating_N"]))
+            for ab in "AB"
+        )
+
+    # -- installation -----------------------------------------------------------------------------
+    @property
+    def bolts(self) -> pd.DataFrame:
+        """Bolt tables for this model (Tables 21-23): one row per joint, SI columns.
+
+        Columns ``joint`` (``case`` or ``output_flange``), ``number_of_bolts``, ``bolt_size``,
+        ``pitch_circle_diameter`` [m], ``clamp_torque`` [N·m], ``bolt_length`` [m, NaN where not
+        printed], ``torque_capacity`` [N·m].
+        """
+        model = self._need("the bolt tables")
+        t = table("bolts")
+        fits = t["models"].str.split().apply(lambda ms: model in ms or (model == "2XH" and "2XH-F" in ms and "2XH-J" in ms))
+        t = t[(t["size"] == self.size) & fits]
+        return pd.DataFrame({
+            "table": t["table"].to_numpy(),
+            "joint": t["joint"].to_numpy(),
+            "number_of_bolts": t["number_of_bolts"].to_numpy(),
+            "bolt_size": t["bolt_size"].to_numpy(),
+            "pitch_circle_diameter": units.from_mm(t["pitch_circle_diameter_mm"].to_numpy()),
+            "clamp_torque": t["clamp_torque_Nm"].to_numpy(dtype=float),
+            "bolt_length": units.from_mm(t["bolt_length_mm"].to_numpy(dtype=float)),
+            "torque_capacity": t["torque_capacity_Nm"].to_numpy(dtype=float),
+        }).set_index("joint")
+
+    @property
+    def mass(self) -> float:
+        """Mass [kg] (weight rows of Tables 6, 9, 12)."""
+        model = self._need("the mass", full=True)
+        return float(_indexed("masses", "model", "size").loc[(model, self.size), "mass_g"]) / 1000.0
+
+    @property
+    def dimensions(self) -> pd.DataFrame:
+        """External dimensions (Tables 4-12) of this model and size, indexed by drawing symbol.
+
+        Columns ``table``, ``feature`` (diameter, square, length, thread or absent), ``fit``,
+        ``printed`` (the cell as printed, mm), ``nominal``, ``upper_deviation``,
+        ``lower_deviation`` [m] and ``thread``.
+        """
+        model = self._need("the external dimensions", full=True)
+        t = table(f"dimensions_{model}", as_printed=True)
+        rows = [dict(table=int(r["table"]), symbol=r["symbol"], fit=r["fit"] or None,
+                     printed=r[f"size_{self.size}_mm"], **parse_dimension(r["symbol"], r[f"size_{self.size}_mm"]))
+                for _, r in t.iterrows()]
+        return pd.DataFrame(rows).set_index("symbol")
+
+    @property
+    def unit_tolerances(self) -> pd.Series:
+        """Run-out, concentricity, perpendicularity and parallelism of the unit [m] (Table 24)."""
+        model = self._need("the unit tolerances", full=True)
+        t = table("unit_tolerances")
+        t = t[(t["size"] == self.size) & t["models"].str.split().apply(lambda ms: model in ms)]
+        return pd.Series(units.from_mm(t["tolerance_mm"].to_numpy()), index=t["symbol"] + ": " + t["item"])
+
+    # -- tables -----------------------------------------------------------------------------------
+    def to_series(self) -> pd.Series:
+        """Every scalar catalog value of this variant, SI, index ``"name [unit]"``.
+
+        Values that a partial code cannot give are left out.
+
+        Examples
+        --------
+        >>> s = gear("CSF-11-50-2XH-J").to_series()
+        >>> s["rated_torque [N·m]"], s["stiffness.K2 [N·m/rad]"]
+        (3.5, 2250.0)
+        """
+        items = {"code": self.code, "size": self.size, "ratio": self.ratio, "model": self.model}
+        for name, unit in _SERIES_FIELDS:
+            try:
+                value = getattr(self, name)
+            except CatalogError:
+                continue
+            items[f"{name} [{unit}]"] = value
+        for group, obj_name in (("stiffness", "stiffness"), ("output_bearing", "output_bearing")):
+            try:
+                obj = getattr(self, obj_name)
+            except CatalogError:
+                continue
+            for f in fields(obj):
+                items[f"{group}.{f.name} [{_FIELD_UNITS[f.name]}]"] = getattr(obj, f.name)
+        return pd.Series(items, name=self.code, dtype=object)
+
+
+_SERIES_FIELDS = (
+    ("rated_torque", "N·m"), ("repeated_peak_torque", "N·m"), ("average_torque_limit", "N·m"),
+    ("momentary_torque_limit", "N·m"), ("max_input_speed", "r/min"),
+    ("average_input_speed_limit", "r/min"), ("moment_of_inertia", "kg·m²"),
+    ("ratcheting_torque", "N·m"), ("buckling_torque", "N·m"), ("hysteresis", "rad"),
+    ("backlash", "rad"), ("positioning_accuracy", "rad"), ("starting_torque", "N·m"),
+    ("backdriving_torque", "N·m"), ("no_load_running_torque_compensation", "N·m"), ("mass", "kg"),
+)
+_FIELD_UNITS = {
+    "T1": "N·m", "T2": "N·m", "K1": "N·m/rad", "K2": "N·m/rad", "K3": "N·m/rad",
+    "pitch_diameter": "m", "offset": "m", "dynamic_rating": "N", "static_rating": "N",
+    "allowable_moment": "N·m", "moment_stiffness": "N·m/rad", "allowable_radial_load": "N",
+    "allowable_axial_load": "N",
+}
+
+_NUMBER = r"\d+(?:\.\d+)?"
+_DIM_PATTERNS = (
+    (re.compile(rf"^M(\d+)X(\d+)$"), "thread_depth"),
+    (re.compile(r"^M(\d+)$"), "thread"),
+    (re.compile(rf"^({_NUMBER})±({_NUMBER})$"), "symmetric"),
+    (re.compile(rf"^({_NUMBER}) (-?{_NUMBER})/(-{_NUMBER})$"), "deviations"),
+    (re.compile(rf"^({_NUMBER})$"), "plain"),
+)
+
+
+def parse_dimension(symbol: str, cell: str) -> dict:
+    """Parse one printed dimension cell (mm) into SI parts.
+
+    Parameters
+    ----------
+    symbol : str
+        The drawing symbol, e.g. ``"øA"`` (prefix ø: diameter, □: square).
+    cell : str
+        The cell as printed: ``"26.5"``, ``"20±0.42"``, ``"6.5 0/-0.3"``, ``"M3X4"``, ``"M3"`` or
+        ``"-"`` (no such feature for the size).
+
+    Returns
+    -------
+    dict
+        ``feature``, ``nominal``, ``upper_deviation``, ``lower_deviation`` [m] and ``thread``.
+
+    Examples
+    --------
+    >>> d = parse_dimension("□R", "20.4±0.42")
+    >>> d["feature"], round(d["nominal"] * 1e3, 2), round(d["lower_deviation"] * 1e3, 2)
+    ('square', 20.4, -0.42)
+    """
+    feature = "diameter" if symbol.startswith("ø") else "square" if symbol.startswith("□") else "length"
+    out = dict(feature=feature, nominal=np.nan, upper_deviation=np.nan, lower_deviation=np.nan, thread=None)
+    if cell == "-":
+        out["feature"] = "absent"
+        return out
+    for pattern, kind in _DIM_PATTERNS:
+        m = pattern.match(cell)
+        if not m:
+            continue
+        g = m.groups()
+        if kind == "thread_depth":
+            out.update(feature="thread", thread=f"M{g[0]}", nominal=units.from_mm(float(g[1])))
+        elif kind == "thread":
+            out.update(feature="thread", thread=f"M{g[0]}")
+        elif kind == "symmetric":
+            out.update(nominal=units.from_mm(float(g[0])), upper_deviation=units.from_mm(float(g[1])),
+                       lower_deviation=-units.from_mm(float(g[1])))
+        elif kind == "deviations":
+            out.update(nominal=units.from_mm(float(g[0])), upper_deviation=units.from_mm(float(g[1])),
+                       lower_deviation=units.from_mm(float(g[2])))
+        else:
+            out.update(nominal=units.from_mm(float(g[0])))
+        return out
+    raise ValueError(f"dimension {symbol!r}: cannot parse printed cell {cell!r}")
+
+
+def gear(code: str) -> Gear:
+    """Parse an ordering code into a :class:`Gear`.
+
+    Parameters
+    ----------
+    code : str
+        ``CSF-<size>-<ratio>[-<model>][-SP]``, e.g. ``"CSF-14-100-2XH-F"``, ``"CSF-8-30-1U"``,
+        ``"CSF-11-50-2XH-J-SP"``, or partial: ``"CSF-8-100"``, ``"CSF-8-100-2XH"``.
+        Case and surrounding spaces do not matter.
+
+    Returns
+    -------
+    Gear
+
+    Raises
+    ------
+    InvalidCodeError
+        Naming the wrong part (series, size, ratio, model, suffix) and its valid values.
+
+    Examples
+    --------
+    >>> gear("CSF-11-50-2XH-J-SP").special
+    True
+    >>> gear("CSF-5-80")
+    Traceback (most recent call last):
+    ...
+    csfmini.errors.InvalidCodeError: 'CSF-5-80': gear ratio 80 is not made in size 5; valid ratios for size 5: 30, 50, 100
+    """
+    if not isinstance(code, str):
+        raise InvalidCodeError(f"code must be a string such as 'CSF-14-100-2XH-F', got {code!r}")
+    parts = code.strip().upper().split("-")
+    if parts[0] != "CSF":
+        raise InvalidCodeError(f"{code!r}: series {parts[0]!r} is not in this catalog; valid series: CSF")
+    if len(parts) < 3:
+        raise InvalidCodeError(f"{code!r}: an ordering code needs at least CSF-<size>-<ratio>, e.g. 'CSF-8-100'")
+    try:
+        size = int(parts[1])
+    except ValueError:
+        raise InvalidCodeError(f"{code!r}: size {parts[1]!r} is not a number; valid sizes: {_valid(SIZES)}") from None
+    try:
+        ratio = int(parts[2])
+    except ValueError:
+        raise InvalidCodeError(f"{code!r}: gear ratio {parts[2]!r} is not a number; valid ratios: 30, 50, 80, 100") from None
+    rest = parts[3:]
+    special = bool(rest) and rest[-1] == "SP"
+    if special:
+        rest = rest[:-1]
+    model = "-".join(rest) if rest else None
+    _check_variant(size, ratio, model, code)
+    return Gear(size, ratio, model, special)
+
+
+def gears(model: str | Iterable[str] | None = None) -> list[Gear]:
+    """Every catalog variant: 13 size/ratio pairs times the models asked for.
+
+    Parameters
+    ----------
+    model : str, iterable of str or None
+        One or more of ``"1U"``, ``"2XH-F"``, ``"2XH-J"``; None gives all three (39 variants).
+
+    Returns
+    -------
+    list of Gear
+        Ordered by size, ratio, then model.
+
+    Examples
+    --------
+    >>> len(gears()), len(gears("1U"))
+    (39, 13)
+    """
+    wanted = MODELS if model is None else (model,) if isinstance(model, str) else tuple(model)
+    for m in wanted:
+        if m not in MODELS:
+            raise InvalidCodeError(f"model {m!r} is not a CSF-mini model; valid models: {_valid(MODELS)}")
+    return [Gear(s, r, m) for s in SIZES for r in RATIOS[s] for m in MODELS if m in wanted]
