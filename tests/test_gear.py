@@ -1,0 +1,142 @@
+"""Ordering codes, partial codes, and the Gear API."""
+
+from __future__ import annotations
+
+import math
+
+import pandas as pd
+import pytest
+
+import csfmini
+from csfmini import CatalogError, Gear, InvalidCodeError, ModelRequiredError, gear, gears
+from csfmini.gear import parse_dimension
+
+
+@pytest.mark.parametrize("code, size, ratio, model, special", [
+    ("CSF-14-100-2XH-F", 14, 100, "2XH-F", False),
+    ("CSF-8-30-1U", 8, 30, "1U", False),
+    ("CSF-11-50-2XH-J-SP", 11, 50, "2XH-J", True),
+    ("CSF-8-100", 8, 100, None, False),
+    ("CSF-8-100-2XH", 8, 100, "2XH", False),
+    ("  csf-14-80-1u ", 14, 80, "1U", False),
+    ("CSF-5-50-SP", 5, 50, None, True),
+])
+def test_valid_codes(code, size, ratio, model, special):
+    g = gear(code)
+    assert (g.size, g.ratio, g.model, g.special) == (size, ratio, model, special)
+    assert gear(g.code) == g
+
+
+@pytest.mark.parametrize("code, part, valid", [
+    ("CSF-5-80", "gear ratio 80", "30, 50, 100"),
+    ("CSF-16-50", "size 16", "5, 8, 11, 14"),
+    ("CSF-8-100-3XH", "model '3XH'", "1U, 2XH-F, 2XH-J"),
+    ("CSF-8-100-2XH-K", "model '2XH-K'", "1U, 2XH-F, 2XH-J"),
+    ("CSG-8-100", "series 'CSG'", "CSF"),
+    ("CSF-x-100", "size 'X'", "5, 8, 11, 14"),
+    ("CSF-8", "at least CSF-<size>-<ratio>", "CSF-8-100"),
+    ("CSF-8-100-1U-XX", "model '1U-XX'", "1U, 2XH-F"),
+])
+def test_impossible_codes_name_the_part_and_valid_values(code, part, valid):
+    with pytest.raises(InvalidCodeError) as err:
+        gear(code)
+    assert isinstance(err.value, ValueError)
+    assert part in str(err.value) and valid in str(err.value) and repr(code) in str(err.value)
+
+
+def test_non_string_code():
+    with pytest.raises(InvalidCodeError, match="must be a string"):
+        gear(14)
+
+
+def test_gear_constructor_validates():
+    with pytest.raises(InvalidCodeError, match="valid ratios for size 11: 30, 50, 100"):
+        Gear(11, 80, "1U")
+
+
+def test_gears_lists_all_39_variants():
+    all_ = gears()
+    assert len(all_) == 39 and len(set(all_)) == 39
+    assert {g.model for g in all_} == set(csfmini.MODELS)
+    assert len(gears("2XH-J")) == 13 and len(gears(["1U", "2XH-F"])) == 26
+    with pytest.raises(InvalidCodeError, match="valid models: 1U, 2XH-F, 2XH-J"):
+        gears("2XH")
+
+
+def test_partial_code_serves_model_independent_values():
+    g = gear("CSF-8-100")
+    assert g.rated_torque == 2.4 and g.output_bearing.dynamic_rating == 2160
+    for attr in ("moment_of_inertia", "stiffness", "mass", "dimensions"):
+        with pytest.raises(ModelRequiredError, match="1U, 2XH-F, 2XH-J") as err:
+            getattr(g, attr)
+        assert isinstance(err.value, KeyError)
+
+
+def test_2XH_code_serves_inertia_but_not_stiffness():
+    g = gear("CSF-8-100-2XH")  # as the catalog's efficiency example writes it
+    assert g.moment_of_inertia == pytest.approx(3.2e-7)
+    with pytest.raises(ModelRequiredError, match="2XH-F, 2XH-J"):
+        g.stiffness
+    with pytest.raises(ModelRequiredError, match="2XH-F, 2XH-J"):
+        g.mass
+
+
+@pytest.mark.parametrize("g", gears(), ids=lambda g: g.code)
+def test_every_variant_has_every_value(g):
+    s = g.to_series()
+    for key, value in s.items():
+        if isinstance(value, float):
+            assert math.isfinite(value) and value >= 0, key
+    assert g.stiffness.theta1 < g.stiffness.theta2
+    assert g.output_bearing.static_rating > 0
+    assert len(g.bolts) == (2 if g.model == "2XH-F" else 1)
+    if g.size == 5:
+        with pytest.raises(CatalogError, match="sizes 8, 11, 14"):
+            g.backlash
+    else:
+        assert 0 < g.backlash < 3e-4
+
+
+def test_ratio_classes_pick_the_right_rows():
+    # Table 16 serves ratio 100; "80 and up" hysteresis; "50+" positioning accuracy
+    assert gear("CSF-8-100-1U").stiffness_table == 16
+    assert gear("CSF-8-100-1U").stiffness.K1 == pytest.approx(720)
+    assert gear("CSF-14-80-1U").stiffness == gear("CSF-14-100-1U").stiffness
+    assert gear("CSF-14-100-1U").hysteresis == pytest.approx(2.9e-4)
+    assert gear("CSF-14-100-1U").positioning_accuracy == pytest.approx(csfmini.units.from_arcmin(1.5))
+    assert math.degrees(gear("CSF-14-80").axial_force_angle) == pytest.approx(20)
+    assert math.degrees(gear("CSF-11-50").axial_force_angle) == pytest.approx(30)
+
+
+def test_errata_are_served_consistent_by_the_api():
+    assert gear("CSF-14-50-1U").bolts.loc["case", "bolt_length"] == pytest.approx(6e-3)  # E6
+    assert gear("CSF-5-50-2XH-F").stiffness.theta1 == pytest.approx(0.075 / 130)  # E2: T1/K1
+
+
+def test_input_bearings_only_on_the_1U():
+    assert len(gear("CSF-5-30-1U").input_bearings) == 2
+    with pytest.raises(CatalogError, match="only the 1U"):
+        gear("CSF-5-30-2XH-F").input_bearings
+
+
+def test_rated_life():
+    assert gear("CSF-8-100").rated_life() == 7000
+    with pytest.raises(CatalogError, match="'L10', 'L50'"):
+        gear("CSF-8-100").rated_life("L90")
+
+
+def test_repr_and_series():
+    g = gear("CSF-14-100-2XH-F")
+    assert repr(g) == "<Gear CSF-14-100-2XH-F: rated 7.8 N·m, repeated peak 28 N·m, momentary 54 N·m, max input 8500 r/min>"
+    s = g.to_series()
+    assert s["mass [kg]"] == 0.295 and s["stiffness.K3 [N·m/rad]"] == 7000
+    frame = pd.DataFrame([x.to_series() for x in gears("1U")])
+    assert frame.shape[0] == 13 and "output_bearing.allowable_moment [N·m]" in frame
+
+
+def test_unit_tolerances_and_dimensions():
+    t = gear("CSF-11-50-2XH-F").unit_tolerances
+    assert t["a: Run out (2XH-F output flange)"] == pytest.approx(0.005e-3)
+    assert t["e: Parallelism"] == pytest.approx(0.030e-3)
+    with pytest.raises(ValueError, match="cannot parse"):
+        parse_dimension("A", "12 mm?")
