@@ -14,6 +14,7 @@ __all__ = [
     "InvalidInputError",
     "OutOfRangeError",
     "DutyCycleError",
+    "CurveUnavailableError",
 ]
 
 
@@ -45,3 +46,7 @@ class OutOfRangeError(InvalidInputError):
 
 class DutyCycleError(InvalidInputError):
     """A duty cycle whose phases cannot be evaluated (names the phase and the field)."""
+
+
+class CurveUnavailableError(CatalogError):
+    """A value that only a catalog figure gives, when csfmini has no data for that figure."""

@@ -157,6 +157,7 @@ def magnitude(value: Any, unit: str) -> Any:
     2.0
     """
     if hasattr(value, "to") and hasattr(value, "magnitude"):
-        target = _PINT_UNITS[unit]
-        return value.to(target).magnitude
+        return value.to(_PINT_UNITS[unit]).magnitude
+    if isinstance(value, (list, tuple)) and any(hasattr(v, "magnitude") for v in value):
+        return [magnitude(v, unit) for v in value]
     return value

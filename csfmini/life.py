@@ -1,0 +1,170 @@
+"""Load torque averages, wave generator life and momentary peak torques (catalog p. 08-09).
+
+Duty-cycle functions take one value per phase along the last axis; leading axes are a batch of
+duty cycles, so ``torque`` of shape ``(D, P)`` gives ``D`` results. A 1-D input gives a float.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validate import as_array, broadcast, result
+from .errors import DutyCycleError
+
+__all__ = [
+    "average_load_torque", "average_output_speed", "wave_generator_life", "momentary_torque_count",
+]
+
+
+def _phases(value_name: str | None, value, unit: str, speed, duration):
+    """Validated (value, |n|·t, Σ|n|·t, t) phase arrays of one shape, with some motion.
+
+    ``value_name`` None: the speed itself is the value (for the average speed).
+    """
+    n = as_array("output_speed", speed, "r/min")
+    t = as_array("duration", duration, "s", sign="nonnegative")
+    if value_name is None:
+        n, t = broadcast(output_speed=n, duration=t)
+        v = n
+    else:
+        v = as_array(value_name, value, unit)
+        v, n, t = broadcast(**{value_name: v, "output_speed": n, "duration": t})
+    if v.ndim == 0:
+        v, n, t = v[None], n[None], t[None]
+    if v.shape[-1] == 0:
+        raise DutyCycleError(f"the duty cycle is empty: {value_name or 'output_speed'}, output_speed and duration need at least one phase")
+    weight = np.abs(n) * t
+    moving = weight.sum(axis=-1)
+    if (moving <= 0).any():
+        raise DutyCycleError(
+            "the duty cycle has no motion: sum of |output_speed| x duration is 0; "
+            "at least one phase needs a nonzero speed and a positive duration"
+        )
+    return v, weight, moving, t
+
+
+def average_load_torque(torque, output_speed, duration):
+    """Average load torque of a duty cycle: the cube mean weighted by |n|·t.
+
+    Tav = (Σ |n_i| t_i |T_i|³ / Σ |n_i| t_i)^(1/3) (catalog p. 09, "average load torque").
+
+    Parameters
+    ----------
+    torque : array_like
+        Output torque of each phase [N·m] (signed; its magnitude counts).
+    output_speed : array_like
+        Output speed of each phase [r/min] (signed; its magnitude counts).
+    duration : array_like
+        Duration of each phase [s], >= 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Tav [N·m]; one value per duty cycle (phases along the last axis).
+
+    Raises
+    ------
+    DutyCycleError
+        For an empty duty or one with no motion.
+
+    Examples
+    --------
+    >>> round(average_load_torque([2.0, 1.0, -2.0, 0.0], [30, 30, 30, 0], [0.1, 0.5, 0.1, 0.3]), 4)
+    1.4422
+    """
+    T, w, W, _ = _phases("torque", torque, "N*m", output_speed, duration)
+    absT = np.abs(T)
+    return result(np.cbrt((w * absT * absT * absT).sum(axis=-1) / W))
+
+
+def average_output_speed(output_speed, duration):
+    """Average output speed, pauses included (equation 12).
+
+    Nav = Σ |n_i| t_i / Σ t_i.
+
+    Parameters
+    ----------
+    output_speed : array_like
+        Output speed of each phase [r/min] (signed; its magnitude counts).
+    duration : array_like
+        Duration of each phase [s], >= 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Nav [r/min].
+
+    Examples
+    --------
+    >>> average_output_speed([15, 30, 15, 0], [0.1, 0.5, 0.1, 0.3])
+    18.0
+    """
+    _, _, W, t = _phases(None, None, "r/min", output_speed, duration)
+    return result(W / t.sum(axis=-1))
+
+
+def wave_generator_life(rated_torque, average_torque, average_input_speed, rated_life=7000.0, rated_speed=2000.0):
+    """Expected life of the wave generator bearing (equation 9).
+
+    Lh = Ln · (Tr / Tav)³ · (Nr / Nav).
+
+    Parameters
+    ----------
+    rated_torque : array_like
+        Rated torque Tr (Table 2) [N·m], > 0.
+    average_torque : array_like
+        Average load torque Tav [N·m], > 0 (see :func:`average_load_torque`).
+    average_input_speed : array_like
+        Average input speed Nav [r/min], > 0 (average output speed × ratio).
+    rated_life : array_like, optional
+        Rated life Ln [h]: 7,000 (L10, default) or 35,000 (L50) for CSF.
+    rated_speed : array_like, optional
+        Rated input speed Nr [r/min], 2000.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Lh [h].
+
+    Examples
+    --------
+    >>> round(wave_generator_life(5.4, 2.7, 1000.0))
+    112000
+    """
+    Tr = as_array("rated_torque", rated_torque, "N*m", "positive")
+    Tav = as_array("average_torque", average_torque, "N*m", "positive")
+    Nav = as_array("average_input_speed", average_input_speed, "r/min", "positive")
+    Ln = as_array("rated_life", rated_life, "h", "positive")
+    Nr = as_array("rated_speed", rated_speed, "r/min", "positive")
+    Tr, Tav, Nav, Ln, Nr = broadcast(rated_torque=Tr, average_torque=Tav, average_input_speed=Nav,
+                                     rated_life=Ln, rated_speed=Nr)
+    return result(Ln * (Tr / Tav) ** 3 * (Nr / Nav))
+
+
+def momentary_torque_count(input_speed, duration):
+    """Allowable number of momentary peak torques (equation 8).
+
+    N = 1.0e4 / (2 · (n / 60) · t): the flexspline may see 1e4 such load reversals of its teeth
+    (two per input revolution) over its life.
+
+    Parameters
+    ----------
+    input_speed : array_like
+        Input speed before the collision n [r/min], > 0.
+    duration : array_like
+        Time the momentary torque lasts t [s], > 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Allowable occurrences N.
+
+    Examples
+    --------
+    >>> momentary_torque_count(3000.0, 0.05)
+    2000.0
+    """
+    n = as_array("input_speed", input_speed, "r/min", "positive")
+    t = as_array("duration", duration, "s", "positive")
+    n, t = broadcast(input_speed=n, duration=t)
+    return result(1.0e4 / (2.0 * (n / 60.0) * t))

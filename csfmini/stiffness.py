@@ -1,0 +1,144 @@
+"""Torsion angle of the three-segment stiffness model, its inverse, and lost motion (p. 20-21).
+
+The catalog approximates the torque-windup curve by three lines of slope K1 (0 to T1), K2 (T1 to
+T2) and K3 (above T2). Its printed formulas have typos; the intended model (NOTES.md) is
+
+- T <= T1: θ = T / K1
+- T1 < T <= T2: θ = T1/K1 + (T - T1)/K2
+- T > T2: θ = T1/K1 + (T2 - T1)/K2 + (T - T2)/K3
+
+and θ is odd in T.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from ._validate import as_array, broadcast, result
+from .errors import InvalidInputError
+
+__all__ = ["torsion_angle", "torque_for_angle", "lost_motion"]
+
+
+def _segments(T1, T2, K1, K2, K3):
+    T1 = as_array("T1", T1, "N*m", "positive")
+    T2 = as_array("T2", T2, "N*m", "positive")
+    K1 = as_array("K1", K1, "N*m/rad", "positive")
+    K2 = as_array("K2", K2, "N*m/rad", "positive")
+    K3 = as_array("K3", K3, "N*m/rad", "positive")
+    if (T2 <= T1).any():
+        raise InvalidInputError(f"T2 must be greater than T1, got T1={T1.tolist()} N·m, T2={T2.tolist()} N·m")
+    return T1, T2, K1, K2, K3
+
+
+def _breakpoints(T1, T2, K1, K2):
+    """Torsion angles at T1 and T2: θ1 = T1/K1, θ2 = θ1 + (T2 - T1)/K2."""
+    theta1 = T1 / K1
+    return theta1, theta1 + (T2 - T1) / K2
+
+
+def _torsion(a, T1, T2, K1, K2, K3):
+    """θ(|T|) of the three-segment model for a >= 0, unvalidated (shared with the selection kernel)."""
+    theta1, theta2 = _breakpoints(T1, T2, K1, K2)
+    return np.where(a <= T1, a / K1, np.where(a <= T2, theta1 + (a - T1) / K2, theta2 + (a - T2) / K3))
+
+
+def torsion_angle(torque, T1, T2, K1, K2, K3):
+    """Torsion angle (windup) of the output under a torque, input locked (Tables 14-16).
+
+    Parameters
+    ----------
+    torque : array_like
+        Output torque T [N·m], signed.
+    T1, T2 : array_like
+        Torques where the slope changes [N·m], 0 < T1 < T2.
+    K1, K2, K3 : array_like
+        Stiffness of the three segments [N·m/rad], > 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        θ [rad], with the sign of ``torque``.
+
+    Examples
+    --------
+    The catalog's example, CSF-14-50 (K1 = 0.286e4, K2 = 0.378e4 N·m/rad, T1 = 2.0 N·m):
+
+    >>> round(torsion_angle(0.5, 2.0, 6.9, 2860.0, 3780.0, 4400.0), 7)
+    0.0001748
+    >>> round(torsion_angle(4.0, 2.0, 6.9, 2860.0, 3780.0, 4400.0), 6)
+    0.001228
+    """
+    T = as_array("torque", torque, "N*m")
+    T1, T2, K1, K2, K3 = _segments(T1, T2, K1, K2, K3)
+    T, T1, T2, K1, K2, K3 = broadcast(torque=T, T1=T1, T2=T2, K1=K1, K2=K2, K3=K3)
+    return result(np.copysign(_torsion(np.abs(T), T1, T2, K1, K2, K3), T))
+
+
+def torque_for_angle(angle, T1, T2, K1, K2, K3):
+    """Output torque that winds the gear up by a given angle: the inverse of :func:`torsion_angle`.
+
+    Parameters
+    ----------
+    angle : array_like
+        Torsion angle θ [rad], signed.
+    T1, T2 : array_like
+        Torques where the slope changes [N·m], 0 < T1 < T2.
+    K1, K2, K3 : array_like
+        Stiffness of the three segments [N·m/rad], > 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        T [N·m], with the sign of ``angle``.
+
+    Examples
+    --------
+    >>> round(torque_for_angle(1.75e-4, 2.0, 6.9, 2860.0, 3780.0, 4400.0), 4)
+    0.5005
+    """
+    th = as_array("angle", angle, "rad")
+    T1, T2, K1, K2, K3 = _segments(T1, T2, K1, K2, K3)
+    th, T1, T2, K1, K2, K3 = broadcast(angle=th, T1=T1, T2=T2, K1=K1, K2=K2, K3=K3)
+    a = np.abs(th)
+    theta1, theta2 = _breakpoints(T1, T2, K1, K2)
+    T = np.where(a <= theta1, a * K1, np.where(a <= theta2, T1 + (a - theta1) * K2, T2 + (a - theta2) * K3))
+    return result(np.copysign(T, th))
+
+
+def lost_motion(torque, T1, T2, K1, K2, K3, hysteresis=0.0, backlash=0.0):
+    """Angular play of the output under a torque reversal ±T: windup both ways, hysteresis, backlash.
+
+    lost motion = θ(+T) - θ(-T) + hysteresis + backlash = 2 θ(|T|) + hysteresis + backlash.
+
+    The hysteresis loss (Table 17) is the width of the torque-windup loop at zero torque for a
+    load cycle to ± rated torque; the backlash (Table 18) is that of the Oldham coupling (zero for
+    a "Direct Drive" version without it). The sum is the positioning budget of a reversing axis;
+    add the positioning accuracy (catalog p. 19) for the error over a revolution.
+
+    Parameters
+    ----------
+    torque : array_like
+        Amplitude of the reversing output torque T [N·m].
+    T1, T2, K1, K2, K3 : array_like
+        Stiffness model (see :func:`torsion_angle`) [N·m], [N·m/rad].
+    hysteresis : array_like, optional
+        Hysteresis loss [rad], >= 0.
+    backlash : array_like, optional
+        Backlash [rad], >= 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        Lost motion [rad].
+
+    Examples
+    --------
+    >>> round(lost_motion(0.5, 2.0, 6.9, 2860.0, 3780.0, 4400.0, hysteresis=2.9e-4, backlash=17.5e-5), 6)
+    0.000815
+    """
+    h = as_array("hysteresis", hysteresis, "rad", "nonnegative")
+    b = as_array("backlash", backlash, "rad", "nonnegative")
+    windup = np.asarray(torsion_angle(np.abs(as_array("torque", torque, "N*m")), T1, T2, K1, K2, K3))
+    windup, h, b = broadcast(windup=windup, hysteresis=h, backlash=b)
+    return result(2.0 * windup + h + b)
