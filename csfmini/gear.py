@@ -24,7 +24,7 @@ import pandas as pd
 
 from . import units
 from .catalog import table
-from .errors import CatalogError, InvalidCodeError, ModelRequiredError
+from .errors import CatalogError, CurveUnavailableError, InvalidCodeError, ModelRequiredError
 
 __all__ = [
     "SIZES", "RATIOS", "MODELS", "Gear", "Stiffness", "OutputBearing", "InputBearing",
@@ -340,6 +340,122 @@ class Gear:
             for ab in "AB"
         )
 
+    def positioning_budget(self, torque: float, *, oldham: bool = True) -> pd.Series:
+        """Angular error budget of a reversing axis at a torque amplitude [rad].
+
+        Windup θ(T) (Tables 14-16), lost motion under a reversal ±T (2θ + hysteresis + backlash,
+        :func:`csfmini.lost_motion`), hysteresis (Table 17), backlash of the Oldham coupling
+        (Table 18; 0 with ``oldham=False``, the "Direct Drive" version), positioning accuracy
+        (catalog p. 19), and their sum as the worst case.
+
+        Parameters
+        ----------
+        torque : float
+            Amplitude of the reversing output torque [N·m].
+        oldham : bool, optional
+            Whether the gear has the standard Oldham coupling (default True).
+
+        Returns
+        -------
+        pandas.Series
+            Entries ``windup``, ``hysteresis``, ``backlash``, ``lost_motion``,
+            ``positioning_accuracy``, ``worst_case`` [rad].
+
+        Examples
+        --------
+        >>> b = gear("CSF-14-50-1U").positioning_budget(4.0)
+        >>> round(units.to_arcmin(b["lost_motion"]), 2)
+        10.04
+        """
+        from .stiffness import lost_motion, torsion_angle
+
+        s = self.stiffness
+        if oldham:
+            try:
+                backlash = self.backlash
+            except CatalogError:
+                raise CatalogError(
+                    f"{self.code}: Table 18 gives no Oldham backlash for size {self.size}; "
+                    "pass oldham=False for a version without the coupling"
+                ) from None
+        else:
+            backlash = 0.0
+        windup = torsion_angle(torque, s.T1, s.T2, s.K1, s.K2, s.K3)
+        lost = lost_motion(torque, s.T1, s.T2, s.K1, s.K2, s.K3, hysteresis=self.hysteresis, backlash=backlash)
+        return pd.Series({
+            "windup": abs(windup), "hysteresis": self.hysteresis, "backlash": backlash, "lost_motion": lost,
+            "positioning_accuracy": self.positioning_accuracy, "worst_case": lost + self.positioning_accuracy,
+        }, name=f"{self.code} at ±{torque:g} N·m [rad]")
+
+    # Figure 13's only printed point (text line 877): CSF-14-1U, Fa = 8 N allows Fr = 20 N.
+    _FIGURE_13_POINTS = {(14, 8.0): 20.0}
+
+    def input_shaft_allowable_radial_load(self, axial_load):
+        """Permissible radial load on the 1U input shaft for an axial load [N] (figure 13).
+
+        Valid for an average input speed of 2000 r/min and L10 = 7,000 h. Figure 13 is missing
+        from the catalog text; csfmini serves the one point the text prints (CSF-14-1U:
+        Fa = 8 N allows Fr = 20 N) and raises :class:`~csfmini.errors.CurveUnavailableError`
+        elsewhere rather than guessing.
+
+        Parameters
+        ----------
+        axial_load : array_like
+            Axial load on the input shaft Fa [N], >= 0.
+
+        Returns
+        -------
+        float or numpy.ndarray
+            Permissible radial load Fr [N].
+
+        Examples
+        --------
+        >>> gear("CSF-14-100-1U").input_shaft_allowable_radial_load(8.0)
+        20.0
+        """
+        from ._validate import as_array, result
+
+        if self._need("the input shaft load") != "1U":
+            raise CatalogError(f"{self.code}: only the 1U has an input shaft (figure 13); 2XH units take the motor shaft")
+        Fa = as_array("axial_load", axial_load, "N", "nonnegative")
+        known = {fa: fr for (size, fa), fr in self._FIGURE_13_POINTS.items() if size == self.size}
+        unknown = [float(x) for x in np.unique(Fa) if float(x) not in known]
+        if unknown:
+            printed = ", ".join(f"CSF-{s}-1U Fa = {fa:g} N -> Fr = {fr:g} N" for (s, fa), fr in self._FIGURE_13_POINTS.items())
+            raise CurveUnavailableError(
+                f"{self.code}: figure 13 (permissible radial vs axial load of the 1U input shaft) is missing from "
+                f"the catalog text, so axial_load {unknown[0]:g} N has no value; the text prints only {printed}. "
+                "Digitize figure 13 into csfmini's curve data to check other loads."
+            )
+        return result(np.vectorize(known.__getitem__, otypes=[float])(Fa))
+
+    def check_input_shaft(self, radial_load, axial_load) -> dict:
+        """Check 1U input shaft loads against figure 13 (see :meth:`input_shaft_allowable_radial_load`).
+
+        Parameters
+        ----------
+        radial_load : float
+            Radial load on the input shaft Fr [N], >= 0.
+        axial_load : float
+            Axial load on the input shaft Fa [N], >= 0.
+
+        Returns
+        -------
+        dict
+            ``radial_load``, ``allowable_radial_load`` [N], ``margin`` (allowable/load - 1) and ``holds``.
+
+        Examples
+        --------
+        >>> gear("CSF-14-50-1U").check_input_shaft(15.0, 8.0)["holds"]
+        True
+        """
+        from ._validate import as_array
+
+        Fr = float(as_array("radial_load", radial_load, "N", "nonnegative"))
+        allowable = float(self.input_shaft_allowable_radial_load(axial_load))
+        margin = np.inf if Fr == 0 else allowable / Fr - 1.0
+        return {"radial_load": Fr, "allowable_radial_load": allowable, "margin": margin, "holds": bool(margin >= 0)}
+
     # -- installation -----------------------------------------------------------------------------
     @property
     def bolts(self) -> pd.DataFrame:
@@ -392,6 +508,16 @@ class Gear:
         t = table("unit_tolerances")
         t = t[(t["size"] == self.size) & t["models"].str.split().apply(lambda ms: model in ms)]
         return pd.Series(units.from_mm(t["tolerance_mm"].to_numpy()), index=t["symbol"] + ": " + t["item"])
+
+    # -- checks -----------------------------------------------------------------------------------
+    def check(self, duty, **options):
+        """Every selection check of this variant for a duty cycle, explained in plain language.
+
+        See :func:`csfmini.selection.check`; the options are those of :func:`csfmini.select`.
+        """
+        from .selection import check
+
+        return check(self, duty, **options)
 
     # -- tables -----------------------------------------------------------------------------------
     def to_series(self) -> pd.Series:
