@@ -140,3 +140,33 @@ def test_unit_tolerances_and_dimensions():
     assert t["e: Parallelism"] == pytest.approx(0.030e-3)
     with pytest.raises(ValueError, match="cannot parse"):
         parse_dimension("A", "12 mm?")
+
+
+def test_input_shaft_check_serves_only_the_printed_point():
+    """Figure 13 is missing; the text prints CSF-14-1U: Fa = 8 N allows Fr = 20 N (line 877)."""
+    g = gear("CSF-14-100-1U")
+    assert g.input_shaft_allowable_radial_load(8.0) == 20.0
+    assert g.check_input_shaft(25.0, 8.0)["holds"] is False
+    assert g.check_input_shaft(20.0, 8.0)["margin"] == 0.0
+    with pytest.raises(csfmini.CurveUnavailableError, match="figure 13 .* missing .* axial_load 10 N has no value") as err:
+        g.input_shaft_allowable_radial_load(10.0)
+    assert isinstance(err.value, KeyError)
+    with pytest.raises(csfmini.CurveUnavailableError, match="CSF-14-1U Fa = 8 N -> Fr = 20 N"):
+        gear("CSF-8-100-1U").input_shaft_allowable_radial_load(8.0)
+    with pytest.raises(CatalogError, match="only the 1U has an input shaft"):
+        gear("CSF-14-100-2XH-J").input_shaft_allowable_radial_load(8.0)
+    with pytest.raises(csfmini.InvalidInputError, match="axial_load must be >= 0"):
+        g.input_shaft_allowable_radial_load(-1.0)
+
+
+def test_positioning_budget():
+    """CSF-14-50-1U at ±4 N·m: windup 1.2284e-3 rad each way (the torsion example), hysteresis
+    2.9e-4 rad (Table 17), backlash 17.5e-5 rad (Table 18), accuracy 1.5 arc-min."""
+    b = gear("CSF-14-50-1U").positioning_budget(4.0)
+    windup = 2.0 / 2860 + 2.0 / 3780
+    assert b["windup"] == pytest.approx(windup)
+    assert b["lost_motion"] == pytest.approx(2 * windup + 2.9e-4 + 17.5e-5)
+    assert b["worst_case"] == pytest.approx(b["lost_motion"] + csfmini.units.from_arcmin(1.5))
+    assert gear("CSF-14-50-1U").positioning_budget(4.0, oldham=False)["backlash"] == 0.0
+    with pytest.raises(CatalogError, match="oldham=False"):
+        gear("CSF-5-50-1U").positioning_budget(0.1)
