@@ -32,6 +32,8 @@ def _parser() -> argparse.ArgumentParser:
     s.add_argument("--load-factor", type=float, default=1.0, help="bearing load factor fw, list 3 (1 to 3)")
     s.add_argument("--static-safety", type=float, default=1.5, help="lower limit of the static safety factor, list 4")
     s.add_argument("--max-windup", type=float, default=None, help="allowed torsion angle at the peak torque [rad]")
+    s.add_argument("--temperature", type=float, default=None,
+                   help="ambient temperature [°C]: adds efficiency, motor torque and loss (estimated curves)")
     s.add_argument("--format", choices=["table", "csv", "json", "markdown"], default="table")
     s.add_argument("--all-columns", action="store_true", help="every check's value, limit, margin (table/markdown)")
     return p
@@ -53,12 +55,14 @@ def main(argv: list[str] | None = None) -> int:
         duty = DutyCycle.read(args.duty)
         ranked = select(duty, required_life=args.life, life_basis=args.life_basis, max_motor_speed=args.motor_speed,
                         models=args.models, load_factor=args.load_factor, static_safety=args.static_safety,
-                        max_windup=args.max_windup)
+                        max_windup=args.max_windup, ambient_temperature=args.temperature)
     except (ValueError, CatalogError) as exc:
         print(f"csfmini: error: {exc}", file=sys.stderr)
         return 2
-    view = ranked if args.all_columns or args.format in ("csv", "json") else ranked[
-        SUMMARY + [f"{c}_value" for c in ("average_torque", "peak_torque", "max_input_speed", "wave_generator_life")]]
+    columns = SUMMARY + [f"{c}_value" for c in ("average_torque", "peak_torque", "max_input_speed", "wave_generator_life")]
+    if args.temperature is not None:
+        columns += ["efficiency_min", "efficiency_uncertainty", "motor_torque_peak", "efficiency_source"]
+    view = ranked if args.all_columns or args.format in ("csv", "json") else ranked[columns]
     if args.format == "csv":
         sys.stdout.write(view.to_csv(index=False))
     elif args.format == "json":

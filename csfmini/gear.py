@@ -387,25 +387,25 @@ class Gear:
             "positioning_accuracy": self.positioning_accuracy, "worst_case": lost + self.positioning_accuracy,
         }, name=f"{self.code} at ±{torque:g} N·m [rad]")
 
-    # Figure 13's only printed point (text line 877): CSF-14-1U, Fa = 8 N allows Fr = 20 N.
-    _FIGURE_13_POINTS = {(14, 8.0): 20.0}
-
-    def input_shaft_allowable_radial_load(self, axial_load):
+    def input_shaft_allowable_radial_load(self, axial_load, *, return_uncertainty: bool = False, data_dir=None):
         """Permissible radial load on the 1U input shaft for an axial load [N] (figure 13).
 
         Valid for an average input speed of 2000 r/min and L10 = 7,000 h. Figure 13 is missing
-        from the catalog text; csfmini serves the one point the text prints (CSF-14-1U:
-        Fa = 8 N allows Fr = 20 N) and raises :class:`~csfmini.errors.CurveUnavailableError`
-        elsewhere rather than guessing.
+        from the catalog text; the default data is an estimate (±40 %) through the text's one
+        point, CSF-14-1U: Fa = 8 N allows Fr = 20 N (``curve_data("input_shaft_load_1U")``).
 
         Parameters
         ----------
         axial_load : array_like
-            Axial load on the input shaft Fa [N], >= 0.
+            Axial load on the input shaft Fa [N], within the curve (0 to its largest Fa).
+        return_uncertainty : bool, optional
+            Return a :class:`~csfmini.efficiency.CurveValue` (value, uncertainty, source).
+        data_dir : path, optional
+            User curve data (see :func:`csfmini.curves.curve_dir`).
 
         Returns
         -------
-        float or numpy.ndarray
+        float, numpy.ndarray or CurveValue
             Permissible radial load Fr [N].
 
         Examples
@@ -413,21 +413,176 @@ class Gear:
         >>> gear("CSF-14-100-1U").input_shaft_allowable_radial_load(8.0)
         20.0
         """
-        from ._validate import as_array, result
+        from ._validate import as_array
+        from .curves import Curve, curve_data
+        from .efficiency import CurveValue
 
         if self._need("the input shaft load") != "1U":
             raise CatalogError(f"{self.code}: only the 1U has an input shaft (figure 13); 2XH units take the motor shaft")
         Fa = as_array("axial_load", axial_load, "N", "nonnegative")
-        known = {fa: fr for (size, fa), fr in self._FIGURE_13_POINTS.items() if size == self.size}
-        unknown = [float(x) for x in np.unique(Fa) if float(x) not in known]
-        if unknown:
-            printed = ", ".join(f"CSF-{s}-1U Fa = {fa:g} N -> Fr = {fr:g} N" for (s, fa), fr in self._FIGURE_13_POINTS.items())
-            raise CurveUnavailableError(
-                f"{self.code}: figure 13 (permissible radial vs axial load of the 1U input shaft) is missing from "
-                f"the catalog text, so axial_load {unknown[0]:g} N has no value; the text prints only {printed}. "
-                "Digitize figure 13 into csfmini's curve data to check other loads."
-            )
-        return result(np.vectorize(known.__getitem__, otypes=[float])(Fa))
+        data = curve_data("input_shaft_load_1U", data_dir)
+        d = data[data["size"] == self.size]
+        if d.empty:
+            raise CurveUnavailableError(f"{self.code}: {data.attrs['path']} has no figure 13 curve for size {self.size}")
+        kw = dict(method="linear", name=f"figure 13, CSF-{self.size}-1U", x_name="axial_load")
+        value = Curve(d["axial_load_N"], d["radial_load_N"], **kw)(Fa)
+        if not return_uncertainty:
+            return value
+        return CurveValue(value, Curve(d["axial_load_N"], d["uncertainty_N"], **kw)(Fa),
+                          data.attrs["provenance"].get("source", "unknown"))
+
+    # -- efficiency and no-load torque (catalog curves) ---------------------------------------
+    def efficiency(self, input_speed, ambient_temperature, load_torque, *, return_uncertainty: bool = False, data_dir=None):
+        """Efficiency at a load torque: curve value at rated torque × Ke(α), Ke = 1 for α >= 1.
+
+        Parameters
+        ----------
+        input_speed : array_like
+            Input speed [r/min] (500 to 3500 r/min in the curves).
+        ambient_temperature : array_like
+            Ambient temperature [°C] (-10 to 40 °C).
+        load_torque : array_like
+            Output load torque [N·m]; α = |T| / rated torque.
+        return_uncertainty : bool, optional
+            Return a :class:`~csfmini.efficiency.CurveValue` (value, uncertainty, source).
+        data_dir : path, optional
+            User curve data (see :func:`csfmini.curves.curve_dir`).
+
+        Returns
+        -------
+        float, numpy.ndarray or CurveValue
+            Efficiency as a fraction.
+
+        Examples
+        --------
+        The catalog's example, CSF-8-100-2XH at 1000 r/min, 2.0 N·m, 20 °C: 0.99 × 77 % = 76 %
+
+        >>> round(100 * gear("CSF-8-100-2XH").efficiency(1000.0, 20.0, 2.0))
+        76
+        """
+        from .efficiency import CurveValue, compensation_coefficient, efficiency_at_rated_torque, torque_ratio
+
+        alpha = torque_ratio(load_torque, self.rated_torque)
+        eta = efficiency_at_rated_torque(self.size, self.ratio, input_speed, ambient_temperature, data_dir=data_dir)
+        ke = compensation_coefficient(alpha, data_dir=data_dir)
+        value = np.asarray(eta.value) * np.asarray(ke.value)
+        if not return_uncertainty:
+            return float(value) if value.ndim == 0 else value
+        unc = np.hypot(np.asarray(eta.uncertainty) * np.asarray(ke.value), np.asarray(eta.value) * np.asarray(ke.uncertainty))
+        source = eta.source if eta.source == ke.source else f"{eta.source} (curves), {ke.source} (Ke)"
+        f = lambda x: float(x) if np.ndim(x) == 0 else x
+        return CurveValue(f(value), f(unc), source)
+
+    def no_load_running_torque(self, input_speed, ambient_temperature, *, return_uncertainty: bool = False, data_dir=None):
+        """No-load running torque at the input [N·m]: ratio-100 curve plus the compensation table.
+
+        Parameters
+        ----------
+        input_speed : array_like
+            Input speed [r/min] (500 to 3500).
+        ambient_temperature : array_like
+            Ambient temperature [°C] (-10 to 40).
+        return_uncertainty : bool, optional
+            Return a :class:`~csfmini.efficiency.CurveValue`.
+        data_dir : path, optional
+            User curve data.
+
+        Examples
+        --------
+        >>> round(units.to_Ncm(gear("CSF-14-30").no_load_running_torque(2000.0, 20.0)), 2)
+        2.25
+        """
+        from .efficiency import no_load_running_torque
+
+        v = no_load_running_torque(self.size, self.ratio, input_speed, ambient_temperature, data_dir=data_dir)
+        return v if return_uncertainty else v.value
+
+    def input_torque(self, output_torque, input_speed, ambient_temperature, *, data_dir=None):
+        """Torque the motor must supply to drive an output torque [N·m]: |T| / (R · η).
+
+        At zero output torque it is the no-load running torque. (Backdriving, where the load
+        drives the motor, has another efficiency, which the catalog does not give.)
+
+        Parameters
+        ----------
+        output_torque : array_like
+            Output torque [N·m].
+        input_speed : array_like
+            Input speed [r/min].
+        ambient_temperature : array_like
+            Ambient temperature [°C].
+
+        Examples
+        --------
+        >>> round(units.to_Ncm(gear("CSF-8-100-2XH-F").input_torque(2.0, 1000.0, 20.0)), 2)
+        2.62
+        """
+        from ._validate import as_array
+
+        T = np.abs(as_array("output_torque", output_torque, "N*m"))
+        eta = np.asarray(self.efficiency(input_speed, ambient_temperature, np.where(T > 0, T, 1.0), data_dir=data_dir))
+        idle = np.asarray(self.no_load_running_torque(input_speed, ambient_temperature, data_dir=data_dir))
+        out = np.where(T > 0, T / (self.ratio * eta), idle)
+        return float(out) if out.ndim == 0 else out
+
+    def power_loss(self, output_torque, input_speed, ambient_temperature, *, data_dir=None):
+        """Power lost in the gear [W]: input power minus output power.
+
+        Parameters
+        ----------
+        output_torque : array_like
+            Output torque [N·m].
+        input_speed : array_like
+            Input speed [r/min].
+        ambient_temperature : array_like
+            Ambient temperature [°C].
+
+        Examples
+        --------
+        >>> round(gear("CSF-8-100-2XH-F").power_loss(2.0, 1000.0, 20.0), 3)
+        0.652
+        """
+        from ._validate import as_array
+
+        T = np.abs(as_array("output_torque", output_torque, "N*m"))
+        w_in = np.asarray(as_array("input_speed", input_speed, "r/min", "positive")) * 2 * np.pi / 60
+        T_in = np.asarray(self.input_torque(T, input_speed, ambient_temperature, data_dir=data_dir))
+        out = T_in * w_in - T * w_in / self.ratio
+        return float(out) if out.ndim == 0 else out
+
+    def efficiency_map(self, input_speeds, ambient_temperatures, load_torques, *, data_dir=None) -> pd.DataFrame:
+        """Efficiency, its uncertainty, input torque and power loss over a grid (tidy DataFrame).
+
+        Parameters
+        ----------
+        input_speeds : array_like
+            Input speeds [r/min].
+        ambient_temperatures : array_like
+            Ambient temperatures [°C].
+        load_torques : array_like
+            Output torques [N·m].
+
+        Returns
+        -------
+        pandas.DataFrame
+            Columns ``input_speed_rpm, ambient_temperature_C, load_torque_Nm, efficiency,
+            efficiency_uncertainty, input_torque_Nm, power_loss_W, source``.
+
+        Examples
+        --------
+        >>> m = gear("CSF-8-100-2XH-F").efficiency_map([500, 1000], [0, 20], [1.0, 2.4])
+        >>> len(m), m["source"].iloc[0]
+        (8, 'estimate')
+        """
+        n, t, T = (np.asarray(x, dtype=float).ravel() for x in (input_speeds, ambient_temperatures, load_torques))
+        N, TT, TQ = (a.ravel() for a in np.meshgrid(n, t, T, indexing="ij"))
+        eff = self.efficiency(N, TT, TQ, return_uncertainty=True, data_dir=data_dir)
+        return pd.DataFrame({
+            "input_speed_rpm": N, "ambient_temperature_C": TT, "load_torque_Nm": TQ,
+            "efficiency": eff.value, "efficiency_uncertainty": eff.uncertainty,
+            "input_torque_Nm": self.input_torque(TQ, N, TT, data_dir=data_dir),
+            "power_loss_W": self.power_loss(TQ, N, TT, data_dir=data_dir), "source": eff.source,
+        })
 
     def check_input_shaft(self, radial_load, axial_load) -> dict:
         """Check 1U input shaft loads against figure 13 (see :meth:`input_shaft_allowable_radial_load`).

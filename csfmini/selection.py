@@ -367,7 +367,7 @@ def _reduce(results: dict, shape: tuple[int, int]):
 
 # -- public API ----------------------------------------------------------------------------------------
 def select(duty: DutyCycle, *, required_life=7000.0, life_basis="L10", max_motor_speed=None, models=None,
-           load_factor=1.0, static_safety=1.5, max_windup=None) -> pd.DataFrame:
+           load_factor=1.0, static_safety=1.5, max_windup=None, ambient_temperature=None) -> pd.DataFrame:
     """Rank every catalog variant for a duty cycle, with every check's value, limit and margin.
 
     Parameters
@@ -389,6 +389,13 @@ def select(duty: DutyCycle, *, required_life=7000.0, life_basis="L10", max_motor
         Lower limit of the static safety factor (list 4; default 1.5, normal loads).
     max_windup : float, optional
         Allowed torsion angle at the peak torque [rad]; without it the windup is reported only.
+    ambient_temperature : float, optional
+        Ambient temperature [°C]. When given, the table adds, from the efficiency and no-load
+        running torque curves (an estimate by default: see ``efficiency_source``), the lowest
+        efficiency of the driving phases with its uncertainty, the peak motor torque, the
+        no-load torque at the highest input speed and the average power loss. Where a phase lies
+        outside the curves (input speeds 500-3500 r/min, -10 to 40 °C) these are NaN and
+        ``efficiency_note`` says why.
 
     Returns
     -------
@@ -420,7 +427,37 @@ def select(duty: DutyCycle, *, required_life=7000.0, life_basis="L10", max_motor
     governing = filled.argmin(axis=0)
     min_margin = filled.min(axis=0)  # the average torque check always applies: never all NaN
     order = np.lexsort((spec["model_order"], -min_margin, spec["size"], ~passes))
-    return _frame(spec, results, margins, passes, failed.sum(axis=0), governing, min_margin, order)
+    frame = _frame(spec, results, margins, passes, failed.sum(axis=0), governing, min_margin, order)
+    if ambient_temperature is not None:
+        temperature = float(as_array("ambient_temperature", ambient_temperature, "degC"))
+        extra = pd.DataFrame([_operating_point(code, duty, temperature) for code in frame["code"]])
+        frame = pd.concat([frame, extra], axis=1)
+    return frame
+
+
+def _operating_point(code: str, duty: DutyCycle, temperature: float) -> dict:
+    """Efficiency, motor torque, no-load torque and loss of one variant over the driving phases."""
+    from .errors import OutOfRangeError
+    from .gear import gear
+
+    g = gear(code)
+    driving = (np.abs(duty.speed) > 0) & (duty.duration > 0)
+    T, n_in, t = np.abs(duty.torque[driving]), np.abs(duty.speed[driving]) * g.ratio, duty.duration[driving]
+    try:
+        eff = g.efficiency(n_in, temperature, np.where(T > 0, T, g.rated_torque), return_uncertainty=True)
+        motor = g.input_torque(T, n_in, temperature)
+        loss = g.power_loss(T, n_in, temperature)
+        idle = g.no_load_running_torque(n_in.max(), temperature)
+    except OutOfRangeError as exc:
+        nan = float("nan")
+        return {"efficiency_min": nan, "efficiency_uncertainty": nan, "motor_torque_peak": nan,
+                "no_load_torque_at_max_speed": nan, "power_loss_average": nan,
+                "efficiency_source": "", "efficiency_note": str(exc)}
+    worst = int(np.argmin(eff.value))
+    return {"efficiency_min": float(np.min(eff.value)), "efficiency_uncertainty": float(np.atleast_1d(eff.uncertainty)[worst]),
+            "motor_torque_peak": float(np.max(motor)), "no_load_torque_at_max_speed": float(idle),
+            "power_loss_average": float(np.sum(loss * t) / duty.cycle_time),
+            "efficiency_source": eff.source, "efficiency_note": ""}
 
 
 def _frame_from_columns(data: dict, length: int) -> pd.DataFrame:

@@ -142,21 +142,30 @@ def test_unit_tolerances_and_dimensions():
         parse_dimension("A", "12 mm?")
 
 
-def test_input_shaft_check_serves_only_the_printed_point():
-    """Figure 13 is missing; the text prints CSF-14-1U: Fa = 8 N allows Fr = 20 N (line 877)."""
+def test_input_shaft_check_through_the_printed_point():
+    """Figure 13 is missing; the text prints CSF-14-1U: Fa = 8 N allows Fr = 20 N (line 877).
+
+    The default curve is an estimate through that point, and says so with its uncertainty.
+    """
     g = gear("CSF-14-100-1U")
     assert g.input_shaft_allowable_radial_load(8.0) == 20.0
+    v = g.input_shaft_allowable_radial_load(8.0, return_uncertainty=True)
+    assert (v.value, v.source) == (20.0, "estimate") and v.uncertainty > 0
     assert g.check_input_shaft(25.0, 8.0)["holds"] is False
     assert g.check_input_shaft(20.0, 8.0)["margin"] == 0.0
-    with pytest.raises(csfmini.CurveUnavailableError, match="figure 13 .* missing .* axial_load 10 N has no value") as err:
-        g.input_shaft_allowable_radial_load(10.0)
-    assert isinstance(err.value, KeyError)
-    with pytest.raises(csfmini.CurveUnavailableError, match="CSF-14-1U Fa = 8 N -> Fr = 20 N"):
-        gear("CSF-8-100-1U").input_shaft_allowable_radial_load(8.0)
+    assert g.input_shaft_allowable_radial_load(4.0) > 20.0 > g.input_shaft_allowable_radial_load(12.0)
+    with pytest.raises(csfmini.OutOfRangeError, match=r"axial_load of figure 13, CSF-14-1U must lie in \[0, 30\]"):
+        g.input_shaft_allowable_radial_load(31.0)
     with pytest.raises(CatalogError, match="only the 1U has an input shaft"):
         gear("CSF-14-100-2XH-J").input_shaft_allowable_radial_load(8.0)
     with pytest.raises(csfmini.InvalidInputError, match="axial_load must be >= 0"):
         g.input_shaft_allowable_radial_load(-1.0)
+
+
+def test_input_shaft_without_curve_data_for_the_size(tmp_path):
+    (tmp_path / "input_shaft_load_1U.csv").write_text("size,axial_load_N,radial_load_N,uncertainty_N,source\n14,0,30,1,digitized\n14,30,0,1,digitized\n")
+    with pytest.raises(csfmini.CurveUnavailableError, match="no figure 13 curve for size 8"):
+        gear("CSF-8-100-1U").input_shaft_allowable_radial_load(1.0, data_dir=tmp_path)
 
 
 def test_positioning_budget():

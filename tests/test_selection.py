@@ -184,3 +184,21 @@ def test_fast_frame_constructor_builds_what_the_public_one_builds():
     public = pd.DataFrame(captured["data"])
     pd.testing.assert_frame_equal(fast, public, check_flags=False)
     assert str(fast["code"].dtype) == "str" and fast["passes"].dtype == bool
+
+
+def test_select_reports_efficiency_at_an_ambient_temperature():
+    """A duty inside the curves for CSF-8-100: 1000 r/min input at 2.0 N·m (the catalog's example point)."""
+    d = DutyCycle([2.0, 0.0], [10.0, 0.0], [1.0, 1.0])
+    r = csfmini.select(d, ambient_temperature=20.0).set_index("code")
+    row = r.loc["CSF-8-100-2XH-F"]
+    g = csfmini.gear("CSF-8-100-2XH-F")
+    assert row["efficiency_min"] == pytest.approx(g.efficiency(1000.0, 20.0, 2.0))
+    assert round(100 * row["efficiency_min"]) == 76
+    assert row["motor_torque_peak"] == pytest.approx(2.0 / (100 * row["efficiency_min"]))
+    assert row["power_loss_average"] == pytest.approx(g.power_loss(2.0, 1000.0, 20.0) / 2)  # half the cycle moving
+    assert row["efficiency_source"] == "estimate" and row["efficiency_uncertainty"] > 0
+    # CSF-8-30: 300 r/min input is below the curves' 500 r/min: NaN, and the note says why
+    out = r.loc["CSF-8-30-1U"]
+    assert np.isnan(out["efficiency_min"]) and "input_speed" in out["efficiency_note"] and "[500, 3500]" in out["efficiency_note"]
+    with pytest.raises(InvalidInputError, match="ambient_temperature must be finite"):
+        csfmini.select(d, ambient_temperature=float("nan"))
