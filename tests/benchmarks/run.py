@@ -53,6 +53,12 @@ def main() -> int:
     results.append(("  with bearing loads and momentary events",
                     median_time(lambda: csfmini.select_many(loaded, max_windup=2e-3), 5), 2.0))
 
+    from csfmini.digitize import Calibration, synthetic_figure, trace_color
+    fig = synthetic_figure(kind="efficiency", rotation=0.5, jpeg_quality=85)  # 2000 x 1500 px
+    cal = Calibration.from_points(fig["corners"]["pixels"], fig["corners"]["values"])
+    results.append(("trace_color(): one curve, 2000 x 1500 image",
+                    median_time(lambda: trace_color(fig["image"], fig["colors"][1], cal), 7), 0.5))
+
     N = 1_000_000
     x = rng.uniform(0.1, 10.0, N)
     s = csfmini.gear("CSF-14-50-1U").stiffness
