@@ -219,3 +219,288 @@ def torsion_curve(stiffness, max_torque: float, points: int = 201) -> pd.DataFra
     s = stiffness
     T = np.linspace(0.0, max_torque, points)
     return pd.DataFrame({"torque_Nm": T, "windup_arcmin": units.to_arcmin(torsion_angle(T, s.T1, s.T2, s.K1, s.K2, s.K3))})
+
+
+class DigitizerWidget:
+    """Digitize a figure in a notebook: click reference points, trace by colour or click points,
+    and overlay the resulting interpolator on the image to check it by eye.
+
+    Clicks need the ipympl backend (``%matplotlib widget``); every action is also a method
+    (:meth:`add_reference`, :meth:`add_point`, :meth:`calibrate`, :meth:`trace`, :meth:`overlay`)
+    that the click handler calls, so the widget works, and is tested, without a browser.
+
+    Parameters
+    ----------
+    image_path : path
+        The figure image (PNG or JPEG).
+    xscale, yscale : {"linear", "log"}
+        Axis scales for the calibration.
+    """
+
+    def __init__(self, image_path, xscale: str = "linear", yscale: str = "linear"):
+        from matplotlib.figure import Figure
+
+        from .digitize import load_image
+
+        self.image_path = image_path
+        self.image = load_image(image_path)
+        self.xscale, self.yscale = xscale, yscale
+        self.references: list[tuple[float, float, float, float]] = []  # px, py, x, y
+        self.points: list[tuple[float, float]] = []  # clicked data points
+        self.calibration = None
+        self.traces: dict[str, np.ndarray] = {}
+        self.mode = widgets.ToggleButtons(options=["reference", "point"], value="reference", description="click adds")
+        self.ref_x = widgets.FloatText(description="x value")
+        self.ref_y = widgets.FloatText(description="y value")
+        self.color = widgets.ColorPicker(value="#1f77b4", description="curve colour")
+        self.tolerance = widgets.FloatSlider(value=0.15, min=0.02, max=0.5, step=0.01, description="tolerance")
+        self.name = widgets.Text(value="curve 1", description="dataset")
+        self.trace_button = widgets.Button(description="trace colour")
+        self.message = widgets.HTML()
+        self.trace_button.on_click(lambda _: self._safely(self.trace))
+        self.figure = self._make_figure(Figure)
+        self.ax = self.figure.axes[0]
+        self.ax.imshow(self.image)
+        self.figure.canvas.mpl_connect("button_press_event", self._on_click)
+
+    @staticmethod
+    def _make_figure(Figure):
+        try:  # an interactive canvas where ipympl is active
+            import matplotlib.pyplot as plt
+
+            if "ipympl" in plt.get_backend() or "widget" in plt.get_backend():
+                fig = plt.figure(figsize=(9, 6.75))
+                fig.add_subplot()
+                return fig
+        except ImportError:  # pragma: no cover
+            pass
+        fig = Figure(figsize=(9, 6.75))
+        fig.add_subplot()
+        return fig
+
+    def _safely(self, action, *args):
+        try:
+            result = action(*args)
+            return result
+        except ValueError as exc:
+            self.message.value = f"<b>error:</b> {exc}"
+            return None
+
+    def _on_click(self, event) -> None:
+        if event.inaxes is not self.ax or event.xdata is None:
+            return
+        if self.mode.value == "reference":
+            self._safely(self.add_reference, event.xdata, event.ydata, self.ref_x.value, self.ref_y.value)
+        else:
+            self._safely(self.add_point, event.xdata, event.ydata)
+
+    def add_reference(self, px: float, py: float, x: float, y: float) -> None:
+        """A reference point: pixel (column, row) with its known data value; recalibrates from 3 on."""
+        self.references.append((float(px), float(py), float(x), float(y)))
+        self.ax.plot([px], [py], "+", color="magenta", markersize=12)
+        if len(self.references) >= 3:
+            self.calibrate()
+        else:
+            self.message.value = f"{len(self.references)} reference point(s); 3 or more calibrate"
+
+    def calibrate(self):
+        """Least-squares calibration from the reference points (projective from 4 when asked)."""
+        from .digitize import Calibration
+
+        ref = np.asarray(self.references, dtype=float).reshape(-1, 4)
+        self.calibration = Calibration.from_points(ref[:, :2], ref[:, 2:], self.xscale, self.yscale)
+        rx, ry = self.calibration.rms_residual
+        self.message.value = f"calibrated from {len(ref)} points; RMS residual x {rx:.3g}, y {ry:.3g} (scaled units)"
+        return self.calibration
+
+    def _need_calibration(self):
+        if self.calibration is None:
+            from .digitize import CalibrationError
+
+            raise CalibrationError("calibrate first: click (or add_reference) at least 3 points of known value")
+        return self.calibration
+
+    def add_point(self, px: float, py: float) -> tuple[float, float]:
+        """A point clicked on the curve: stored in data units."""
+        x, y = self._need_calibration().to_data([px, py])
+        self.points.append((float(x), float(y)))
+        self.ax.plot([px], [py], "o", color="black", markersize=4)
+        return float(x), float(y)
+
+    def trace(self, color: str | None = None, name: str | None = None, **kwargs) -> np.ndarray:
+        """Trace the curve of a colour (default: the colour picker) into a named dataset."""
+        from .digitize import trace_color
+
+        cal = self._need_calibration()
+        color = color or self.color.value
+        name = name or self.name.value
+        values, pixels = trace_color(self.image, color, cal, tolerance=kwargs.pop("tolerance", self.tolerance.value),
+                                     return_pixels=True, **kwargs)
+        self.traces[name] = values
+        self.ax.plot(pixels[:, 0], pixels[:, 1], "-", color="black", linewidth=0.6)
+        self.message.value = f"{name}: {len(values)} points, x {values[0, 0]:.4g} to {values[-1, 0]:.4g}"
+        return values
+
+    def overlay(self, name: str, points: int = 60):
+        """Draw the interpolator rebuilt from a dataset over the image; returns its pixel path."""
+        from .curves import Curve
+
+        cal = self._need_calibration()
+        values = self.traces[name] if name in self.traces else np.asarray(self.points)
+        keep = np.concatenate([[True], np.diff(values[:, 0]) > 0])
+        curve = Curve(values[keep, 0], values[keep, 1], xscale=self.xscale, yscale=self.yscale)
+        x = np.linspace(*curve.domain, points)
+        px = cal.to_pixels(np.column_stack([x, curve(x)]))
+        self.ax.plot(px[:, 0], px[:, 1], "--", color="magenta", linewidth=1.0)
+        return px
+
+    def record(self, **figure):
+        """A :class:`~csfmini.digitize.Digitization` of everything traced and clicked."""
+        from .digitize import Digitization
+
+        rec = Digitization.start(self.image_path, self._need_calibration(), **figure)
+        for name, values in self.traces.items():
+            rec.add(name, values, tolerance=self.tolerance.value)
+        if self.points:
+            rec.add("clicked points", self.points, method="clicked")
+        return rec
+
+    def widget(self) -> widgets.Widget:
+        canvas = self.figure.canvas if isinstance(self.figure.canvas, widgets.DOMWidget) else widgets.HTML(
+            "<i>clicks need %matplotlib widget (ipympl); use add_reference/add_point meanwhile</i>")
+        return widgets.VBox([widgets.HBox([self.mode, self.ref_x, self.ref_y]),
+                             widgets.HBox([self.color, self.tolerance, self.name, self.trace_button]),
+                             self.message, canvas])
+
+
+class BearingExplorer:
+    """Loads and arms on the output bearing: every intermediate number of the catalog's procedure."""
+
+    def __init__(self, code: str = "CSF-11-50-1U", radial_load: float = 50.0, axial_load: float = 20.0,
+                 radial_arm: float = 0.020, axial_arm: float = 0.0, output_speed: float = 30.0):
+        from .gear import gear, gears
+
+        self.variant = widgets.Dropdown(options=[g.code for g in gears()], value=gear(code).code, description="variant")
+        self.radial = widgets.FloatSlider(value=radial_load, min=0.0, max=600.0, step=5.0, description="Fr [N]")
+        self.axial = widgets.FloatSlider(value=axial_load, min=0.0, max=2000.0, step=5.0, description="Fa [N]")
+        self.radial_arm = widgets.FloatSlider(value=radial_arm * 1e3, min=0.0, max=100.0, step=1.0, description="Lr [mm]")
+        self.axial_arm = widgets.FloatSlider(value=axial_arm * 1e3, min=0.0, max=100.0, step=1.0, description="La [mm]")
+        self.speed = widgets.FloatSlider(value=output_speed, min=1.0, max=200.0, step=1.0, description="Nav [r/min]")
+        self.output = widgets.Output()
+        self.result: pd.Series | None = None
+        for w in (self.variant, self.radial, self.axial, self.radial_arm, self.axial_arm, self.speed):
+            w.observe(lambda change: self.update(), names="value")
+        self.update()
+
+    def update(self) -> pd.Series:
+        from . import bearing
+        from .gear import gear
+
+        g = gear(self.variant.value)
+        ob = g.output_bearing
+        Fr, Fa, Lr, La = self.radial.value, self.axial.value, self.radial_arm.value / 1e3, self.axial_arm.value / 1e3
+        M = bearing.max_moment_load(Fr, Fa, Lr, La, ob.offset)
+        X, Y = bearing.load_coefficients(Fr, Fa, Lr, La, ob.offset, ob.pitch_diameter)
+        Pc = bearing.dynamic_equivalent_load(Fr, Fa, Lr, La, ob.offset, ob.pitch_diameter)
+        P0 = bearing.static_equivalent_load(Fr, Fa, M, ob.pitch_diameter)
+        life = bearing.output_bearing_life(ob.dynamic_rating, Pc, self.speed.value) if Pc > 0 else float("inf")
+        fs = bearing.static_safety_factor(ob.static_rating, P0) if P0 > 0 else float("inf")
+        self.result = pd.Series({
+            "Mmax [N·m]": round(M, 4), "Mc [N·m]": ob.allowable_moment, "X": X, "Y": Y,
+            "Pc [N]": round(Pc, 2), "L10 [h]": float(f"{life:.4g}"), "P0 [N]": round(P0, 2), "fs": round(fs, 2),
+            "Fr allowable [N]": ob.allowable_radial_load, "Fa allowable [N]": ob.allowable_axial_load,
+        }, name=g.code)
+        _show(self.output, self.result.to_frame())
+        return self.result
+
+    def widget(self) -> widgets.Widget:
+        return widgets.VBox([self.variant, widgets.HBox([self.radial, self.axial]),
+                             widgets.HBox([self.radial_arm, self.axial_arm]), self.speed, self.output])
+
+
+def strain_wave_geometry(ratio: int, wave_generator_angle: float, *, radius: float = 1.0, deflection: float | None = None) -> dict:
+    """Positions for a drawing of the strain-wave principle (circular spline fixed).
+
+    The wave generator (an ellipse, major axis at ``wave_generator_angle``) deforms the
+    flexspline (Zf = 2R teeth) so that it meshes with the circular spline (Zf + 2 teeth) at the
+    two ends of the major axis; the flexspline turns by -angle/R: two teeth per wave generator
+    turn, against its direction.
+
+    Parameters
+    ----------
+    ratio : int
+        Catalog ratio R.
+    wave_generator_angle : float
+        Wave generator rotation [rad].
+
+    Returns
+    -------
+    dict
+        ``flexspline_angle`` [rad], ``flexspline`` (x, y) of the deformed pitch curve,
+        ``flexspline_teeth`` and ``circular_spline_teeth`` (x, y) tooth tips, ``marker`` (x, y)
+        of tooth 0 of the flexspline.
+
+    Examples
+    --------
+    >>> g = strain_wave_geometry(100, 2 * np.pi)
+    >>> round(float(np.degrees(g["flexspline_angle"])), 3)  # one WG turn: two teeth of 200, backwards
+    -3.6
+    """
+    from .kinematics import circular_spline_teeth, flexspline_teeth, speed_ratio
+
+    zf, zc = flexspline_teeth(ratio), circular_spline_teeth(ratio)
+    d = deflection if deflection is not None else 2.0 * radius / zf * 1.6  # exaggerated for the eye
+    fs_angle = wave_generator_angle * speed_ratio(ratio, "circular_spline", "wave_generator", "flexspline")
+    theta = np.linspace(0, 2 * np.pi, 721)
+    r = radius + d * np.cos(2 * (theta - wave_generator_angle))
+    k = np.arange(zf)
+    t_fs = 2 * np.pi * k / zf + fs_angle
+    r_fs = radius + d * np.cos(2 * (t_fs - wave_generator_angle))
+    t_cs = 2 * np.pi * np.arange(zc) / zc
+    return {
+        "flexspline_angle": float(fs_angle),
+        "flexspline": np.column_stack([r * np.cos(theta), r * np.sin(theta)]),
+        "flexspline_teeth": np.column_stack([(r_fs + 0.6 * d) * np.cos(t_fs), (r_fs + 0.6 * d) * np.sin(t_fs)]),
+        "circular_spline_teeth": np.column_stack([(radius + 1.3 * d) * np.cos(t_cs), (radius + 1.3 * d) * np.sin(t_cs)]),
+        "marker": np.array([r_fs[0] * np.cos(t_fs[0]), r_fs[0] * np.sin(t_fs[0])]),
+        "wave_generator_axis": np.array([[-np.cos(wave_generator_angle), -np.sin(wave_generator_angle)],
+                                         [np.cos(wave_generator_angle), np.sin(wave_generator_angle)]]) * (radius + d),
+    }
+
+
+class StrainWaveDrawing:
+    """A slider turns the wave generator; the drawing shows the flexspline deform and creep."""
+
+    def __init__(self, ratio: int = 30, turns: float = 0.0):
+        self.ratio = widgets.Dropdown(options=[30, 50, 80, 100], value=ratio, description="ratio R")
+        self.turns = widgets.FloatSlider(value=turns, min=0.0, max=3.0, step=0.05, description="WG turns")
+        self.output = widgets.Output()
+        self.result: dict | None = None
+        for w in (self.ratio, self.turns):
+            w.observe(lambda change: self.update(), names="value")
+        self.update()
+
+    def update(self) -> dict:
+        from matplotlib.figure import Figure
+
+        geo = strain_wave_geometry(self.ratio.value, 2 * np.pi * self.turns.value)
+        fig = Figure(figsize=(5, 5))
+        ax = fig.add_subplot()
+        ax.plot(*geo["flexspline"].T, color="#1f77b4", linewidth=1.5, label="flexspline")
+        ax.plot(*geo["flexspline_teeth"].T, ".", color="#1f77b4", markersize=3)
+        ax.plot(*geo["circular_spline_teeth"].T, ".", color="#555555", markersize=3, label="circular spline (fixed)")
+        ax.plot(*geo["wave_generator_axis"].T, "-", color="#d62728", linewidth=2, label="wave generator major axis")
+        ax.plot(*geo["marker"], "o", color="#ff7f0e", markersize=8, label="flexspline tooth 0")
+        ax.set_aspect("equal")
+        ax.set_axis_off()
+        ax.legend(loc="lower center", fontsize=7, bbox_to_anchor=(0.5, -0.12), ncol=2)
+        self.result = {"wave_generator_deg": round(360 * self.turns.value, 2),
+                       "flexspline_deg": round(float(np.degrees(geo["flexspline_angle"])), 3),
+                       "teeth_moved": round(-2 * self.turns.value, 3)}
+        fig.suptitle(f"R = {self.ratio.value}: WG {self.result['wave_generator_deg']:g}°, "
+                     f"flexspline {self.result['flexspline_deg']:g}°", fontsize=9)
+        _show(self.output, fig)
+        return self.result
+
+    def widget(self) -> widgets.Widget:
+        return widgets.VBox([widgets.HBox([self.ratio, self.turns]), self.output])

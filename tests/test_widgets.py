@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import pandas as pd
 import pytest
 
 import csfmini
@@ -52,3 +53,90 @@ def test_stiffness_explorer():
     assert w.result["windup [arc-min]"] == pytest.approx(4.223, abs=1e-3)  # about 4.2 arc-min
     w.variant.value = "CSF-5-30-1U"  # no Oldham backlash in Table 18 for size 5: budget without it
     assert w.result["backlash [arc-min]"] == 0.0
+
+
+def test_digitizer_widget_end_to_end(tmp_path):
+    """Clicks (as events) on reference points, a colour trace, a clicked point, the overlay, the record."""
+    import numpy as np
+    from types import SimpleNamespace
+
+    from csfmini.digitize import CalibrationError, synthetic_figure
+    from csfmini.widgets import DigitizerWidget
+
+    fig = synthetic_figure(tmp_path / "f.png", kind="efficiency")
+    w = DigitizerWidget(tmp_path / "f.png")
+    with pytest.raises(CalibrationError, match="calibrate first"):
+        w.trace()
+    w.trace_button.click()  # from the button, the error is shown, not raised
+    assert "calibrate first" in w.message.value
+    for (px, py), (x, y) in zip(fig["corners"]["pixels"], fig["corners"]["values"]):
+        w.ref_x.value, w.ref_y.value = float(x), float(y)
+        w._on_click(SimpleNamespace(inaxes=w.ax, xdata=px, ydata=py))  # a click in reference mode
+    assert w.calibration is not None and "calibrated from 4 points" in w.message.value
+    w.color.value = fig["colors"][2]
+    w.name.value = "2000 r/min"
+    w.trace_button.click()
+    values = w.traces["2000 r/min"]
+    assert np.abs(values[:, 1] - fig["functions"][2](values[:, 0])).max() < 0.2
+    w.mode.value = "point"
+    px, py = w.calibration.to_pixels([20.0, 60.0])
+    w._on_click(SimpleNamespace(inaxes=w.ax, xdata=px, ydata=py))
+    assert w.points[0] == pytest.approx((20.0, 60.0))
+    path = w.overlay("2000 r/min")
+    truth_px = w.calibration.to_pixels(np.column_stack([w.calibration.to_data(path)[:, 0],
+                                                         fig["functions"][2](w.calibration.to_data(path)[:, 0])]))
+    assert np.abs(path - truth_px).max() < 2.0  # the overlay lies on the drawn curve, within 2 px
+    rec = w.record(figure="synthetic")
+    assert set(rec.datasets) == {"2000 r/min", "clicked points"} and len(rec.sha256) == 64
+    assert "clicks need" in w.widget().children[-1].value  # no ipympl canvas in a plain test process
+
+
+def test_bearing_explorer_shows_every_intermediate_number():
+    from csfmini.widgets import BearingExplorer
+    w = BearingExplorer("CSF-11-50-1U", radial_load=50.0, axial_load=20.0, radial_arm=0.020, axial_arm=0.0, output_speed=30.0)
+    r = w.result  # the hand-computed example of tests/test_worked_examples.py
+    assert r["Mmax [N·m]"] == pytest.approx(1.45) and (r["X"], r["Y"]) == (1.0, 0.45)
+    assert r["Pc [N]"] == pytest.approx(164.45, abs=0.01) and r["fs"] == pytest.approx(21.55, abs=0.01)
+    w.axial.value = 1000.0  # axial dominant: list 2 switches
+    assert (w.result["X"], w.result["Y"]) == (0.67, 0.67)
+
+
+def test_strain_wave_drawing_turns_the_output_by_the_ratio():
+    import numpy as np
+    from csfmini.widgets import StrainWaveDrawing, strain_wave_geometry
+    w = StrainWaveDrawing(ratio=100, turns=1.0)
+    assert w.result == {"wave_generator_deg": 360.0, "flexspline_deg": -3.6, "teeth_moved": -2.0}
+    w.ratio.value = 30
+    assert w.result["flexspline_deg"] == pytest.approx(-12.0)
+    g = strain_wave_geometry(50, 0.3)
+    assert len(g["flexspline_teeth"]) == 100 and len(g["circular_spline_teeth"]) == 102
+    # the flexspline bulges along the wave generator's major axis, where the teeth mesh
+    r = np.hypot(*g["flexspline"].T)
+    major = np.hypot(*g["wave_generator_axis"][1])
+    assert r.max() == pytest.approx(major, rel=1e-6)
+
+
+def test_design_review_updates_and_exports(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # the export button writes into the working directory
+    from csfmini.review import DesignReview
+    r = DesignReview(plots=False)
+    assert r.verdict_text.startswith("CSF-11-50-1U passes every check")
+    assert "CSF-11-50-1U" in r.verdict.value
+    r.torque[0].value = 12.0  # a heavier acceleration: a larger variant
+    assert r.verdict_text.startswith("CSF-14-80-1U passes")
+    r.variant.value = "CSF-8-100-1U"  # review a chosen variant: it fails, and the verdict says why
+    assert "CSF-8-100-1U FAILS" in r.verdict_text and "exceeds the limit for repeated peak torque" in r.verdict_text
+    assert "#b00020" in r.verdict.value
+    r.duration[1].value = -1.0  # bad input: shown, and the last table kept
+    assert "input error" in r.verdict_text and "duration must be >= 0" in r.verdict_text
+    r.duration[1].value = 0.4
+    r.variant.value = "best candidate"
+    table = r.checks_table()
+    assert table.loc["average_torque", "holds"] and table.loc["windup", "holds"] is pd.NA
+    r.plots = True
+    path = r.export(tmp_path / "review.html")
+    text = path.read_text()
+    assert text.startswith("<!DOCTYPE html>") and "data:image/png;base64," in text and "estimate" in text
+    assert r.verdict_text in text.replace("&#x27;", "'")
+    r.export_button.click()
+    assert "written" in r.export_status.value and (tmp_path / "design_review_CSF-14-80-1U.html").exists()  # torque[0] is still 12 N·m
