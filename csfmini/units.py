@@ -47,6 +47,12 @@ def _scale(value: Any, factor: float) -> Any:
     return float(out) if np.ndim(out) == 0 else out
 
 
+def _divide(value: Any, divisor: float) -> Any:
+    """Division by an exact power of ten gives the nearest double (9 mm -> 0.009 m, not 0.009000000000000001)."""
+    out = np.divide(value, divisor)
+    return float(out) if np.ndim(out) == 0 else out
+
+
 def to_inlb(torque):
     """Torque [N·m] to in-lb."""
     return _scale(torque, 1.0 / INLB)
@@ -64,7 +70,7 @@ def to_Ncm(torque):
 
 def from_Ncm(torque):
     """Torque [N·cm] to N·m."""
-    return _scale(torque, NCM)
+    return _divide(torque, 100.0)
 
 
 def to_arcmin(angle):
@@ -104,7 +110,7 @@ def to_kgcm2(inertia):
 
 def from_kgcm2(inertia):
     """Moment of inertia [kg·cm²] to kg·m²."""
-    return _scale(inertia, KGCM2)
+    return _divide(inertia, 1e4)
 
 
 def to_inlb_per_arcmin(stiffness):
@@ -124,7 +130,7 @@ def to_mm(length):
 
 def from_mm(length):
     """Length [mm] to m."""
-    return _scale(length, 1e-3)
+    return _divide(length, 1000.0)
 
 
 # Units that csfmini's functions take, by the name pint knows them.
