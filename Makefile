@@ -16,11 +16,15 @@ $(STAMP): pyproject.toml environment.txt
 
 venv: $(STAMP)
 
-lab: $(STAMP)
-	$(BIN)/jupyter lab --ip=127.0.0.1 --no-browser --notebook-dir=notebooks
+# --allow-root only where the machine runs as root (CI and these workplaces do)
+ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
-# The whole suite: unit, property and data tests, doctests of the package, and the stored
-# outputs of every notebook under strict nbval.
+lab: $(STAMP)
+	$(BIN)/jupyter lab --ip=127.0.0.1 --no-browser --notebook-dir=notebooks $(ROOT_FLAG)
+
+# The whole suite: unit, property and data tests, doctests of the package, the browser tests
+# (Voila and JupyterLab in Debian's chromium, which .ci/run installs), and the stored outputs of
+# every notebook under strict nbval.
 test: $(STAMP)
 	$(BIN)/python -m pytest
 	$(BIN)/python -m pytest --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks/ -p no:cacheprovider
@@ -30,6 +34,7 @@ test-fast: $(STAMP)
 
 bench: $(STAMP)
 	$(BIN)/python tests/benchmarks/run.py
+	$(BIN)/python tests/benchmarks/browser_round_trip.py
 
 clean:
 	rm -rf $(VENV) dist build
