@@ -164,6 +164,9 @@ def efficiency_at_rated_torque(size: int, ratio: int, input_speed, ambient_tempe
     >>> round(100 * v.value), round(100 * v.uncertainty), v.source
     (77, 1, 'estimate')
     """
+    from .gear import Gear
+
+    Gear(int(size), int(ratio))  # an unknown size or ratio names the valid ones
     eta, u, source = _efficiency_families(int(size), int(ratio), _key(data_dir))
     return CurveValue(result(np.asarray(eta(input_speed, ambient_temperature)) / 100.0),
                       result(np.asarray(u(input_speed, ambient_temperature)) / 100.0), source)
@@ -218,7 +221,7 @@ def no_load_running_torque(size: int, ratio: int, input_speed, ambient_temperatu
     """
     from .gear import Gear
 
+    comp = Gear(int(size), int(ratio)).no_load_running_torque_compensation  # validates size and ratio first
     base, u, source = _no_load_families(int(size), _key(data_dir))
-    comp = Gear(int(size), int(ratio)).no_load_running_torque_compensation
     return CurveValue(result(np.asarray(base(input_speed, ambient_temperature)) / 100.0 + comp),
                       result(np.asarray(u(input_speed, ambient_temperature)) / 100.0), source)

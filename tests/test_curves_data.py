@@ -156,3 +156,26 @@ def test_power_and_maps():
     assert g.power_loss(2.0, 1000.0, 20.0) == pytest.approx(P_out * (1 / g.efficiency(1000.0, 20.0, 2.0) - 1))
     m = g.efficiency_map([500, 1000, 2000], [0, 20, 40], [0.5, 1.0, 2.4])
     assert len(m) == 27 and (m["source"] == "estimate").all() and (m["efficiency_uncertainty"] > 0).all()
+
+
+@pytest.mark.parametrize("call, match", [
+    (lambda g: g.efficiency(float("nan"), 20.0, 1.0), "input_speed must be finite"),
+    (lambda g: g.efficiency(1000.0, float("inf"), 1.0), "ambient_temperature must be finite"),
+    (lambda g: g.efficiency(1000.0, 20.0, float("nan")), "load_torque must be finite"),
+    (lambda g: g.efficiency(-1000.0, 20.0, 1.0), r"input_speed of efficiency of CSF-8-100 must lie in \[500, 3500\]"),
+    (lambda g: g.no_load_running_torque(1000.0, -20.0), r"ambient_temperature of no-load running torque of size 8 must lie in \[-10, 40\]"),
+    (lambda g: g.input_torque(float("nan"), 1000.0, 20.0), "output_torque must be finite"),
+    (lambda g: g.power_loss(1.0, 0.0, 20.0), r"input_speed must be > 0"),
+    (lambda g: g.positioning_budget(float("nan")), "torque must be finite"),
+])
+def test_bad_input_to_the_curve_methods(call, match):
+    with pytest.raises(csfmini.InvalidInputError, match=match):
+        call(csfmini.gear("CSF-8-100-1U"))
+
+
+def test_unknown_variant_names_the_valid_choices():
+    from csfmini.efficiency import efficiency_at_rated_torque, no_load_running_torque
+    with pytest.raises(csfmini.InvalidCodeError, match="valid sizes: 5, 8, 11, 14"):
+        efficiency_at_rated_torque(16, 100, 1000.0, 20.0)
+    with pytest.raises(csfmini.InvalidCodeError, match="valid ratios for size 8: 30, 50, 100"):
+        no_load_running_torque(8, 80, 1000.0, 20.0)
