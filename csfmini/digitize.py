@@ -553,6 +553,41 @@ class Digitization:
                 rows.append({**cols, x: xv, y: yv, **(uncertainty or {}), "source": "digitized"})
         return pd.DataFrame(rows)
 
+    def to_csv(self, folder, curve: str, x: str, y: str, parameters: dict[str, dict[str, Any]],
+               uncertainty: dict[str, float] | None = None, columns: list[str] | None = None) -> Path:
+        """Write the datasets as ``<folder>/<curve>.csv`` and merge their provenance into ``provenance.json``.
+
+        A folder written this way is what ``CSFMINI_DATA`` (or ``data_dir=``) points at.
+
+        Parameters
+        ----------
+        folder : path
+            The user's curve data folder.
+        curve : str
+            One of :data:`csfmini.curves.CURVE_NAMES`, e.g. ``"efficiency"``.
+        x, y, parameters, uncertainty
+            As in :meth:`to_frame`.
+        columns : list of str, optional
+            Column order (default: that of the shipped file of the same name).
+        """
+        from .curves import CURVE_NAMES, curve_data
+
+        choice("curve", curve, CURVE_NAMES)
+        folder = Path(folder)
+        folder.mkdir(parents=True, exist_ok=True)
+        frame = self.to_frame(x, y, parameters, uncertainty)
+        order = columns or [c for c in curve_data(curve, data_dir=folder / "__default__").columns]
+        missing = [c for c in order if c not in frame.columns]
+        if missing:
+            raise DigitizeError(f"{curve}.csv needs the column(s) {missing}; give them in parameters or uncertainty")
+        path = folder / f"{curve}.csv"
+        frame[order].to_csv(path, index=False)
+        prov_path = folder / "provenance.json"
+        prov = json.loads(prov_path.read_text(encoding="utf-8")) if prov_path.exists() else {}
+        prov[curve] = self.provenance()
+        prov_path.write_text(json.dumps(prov, indent=1, default=str) + "\n", encoding="utf-8")
+        return path
+
     def provenance(self) -> dict:
         """The provenance entry of the exported curve: image and SHA-256, calibration, settings."""
         return dict(self.figure, source="digitized", image=self.image, image_sha256=self.sha256,

@@ -525,6 +525,57 @@ class Gear:
         out = np.where(T > 0, T / (self.ratio * eta), idle)
         return float(out) if out.ndim == 0 else out
 
+    def input_power(self, output_torque, input_speed, ambient_temperature, *, data_dir=None):
+        """Power the motor must supply [W]: input torque × input speed.
+
+        Parameters
+        ----------
+        output_torque : array_like
+            Output torque [N·m].
+        input_speed : array_like
+            Input speed [r/min], > 0.
+        ambient_temperature : array_like
+            Ambient temperature [°C].
+
+        Examples
+        --------
+        >>> round(gear("CSF-8-100-2XH-F").input_power(2.0, 1000.0, 20.0), 3)  # 2.094 W out, 76 % efficient
+        2.746
+        """
+        from ._validate import as_array
+
+        w_in = np.asarray(as_array("input_speed", input_speed, "r/min", "positive")) * 2 * np.pi / 60
+        out = np.asarray(self.input_torque(output_torque, input_speed, ambient_temperature, data_dir=data_dir)) * w_in
+        return float(out) if out.ndim == 0 else out
+
+    def check_bolts(self, torque) -> pd.DataFrame:
+        """Transmitted torque against the torque transmission capacity of each bolted joint (Tables 21-23).
+
+        Parameters
+        ----------
+        torque : float
+            The largest output torque the joints carry [N·m] (momentary events included).
+
+        Returns
+        -------
+        pandas.DataFrame
+            Per joint (``case``, and ``output_flange`` on the 2XH-F): ``torque``, ``capacity`` [N·m],
+            ``margin`` (capacity / torque - 1), ``holds``, with the clamp torque and bolts to use.
+
+        Examples
+        --------
+        >>> gear("CSF-11-50-2XH-F").check_bolts(20.0)["holds"].to_dict()
+        {'case': False, 'output_flange': True}
+        """
+        from ._validate import as_array
+
+        T = abs(float(as_array("torque", torque, "N*m")))
+        b = self.bolts
+        margin = np.where(T > 0, b["torque_capacity"].to_numpy() / max(T, 1e-300) - 1.0, np.inf)
+        return pd.DataFrame({"torque": T, "capacity": b["torque_capacity"], "margin": margin, "holds": margin >= 0,
+                             "bolts": b["number_of_bolts"].astype(str) + " x " + b["bolt_size"],
+                             "clamp_torque": b["clamp_torque"]}, index=b.index)
+
     def power_loss(self, output_torque, input_speed, ambient_temperature, *, data_dir=None):
         """Power lost in the gear [W]: input power minus output power.
 

@@ -96,39 +96,46 @@ class VariantBrowser:
 
 
 class SelectionExplorer:
-    """A duty-cycle editor (phase table and sliders) updating the ranked candidates and margins.
+    """A duty-cycle editor (phase table and sliders) updating the ranked candidates and a margin chart.
 
-    The duty cycle is a list of phases; sliders scale the torques and speeds of the base duty,
-    so a design review can ask "what if the load is 20 % heavier?".
+    The table holds each phase's output torque, output speed and duration; the sliders scale all
+    torques and speeds at once, so a design review can ask "what if the load is 20 % heavier?".
+    The chart shows the margin of every applicable check of the best candidate.
     """
 
-    def __init__(self, duty: DutyCycle, *, required_life: float = 7000.0, max_motor_speed: float | None = None):
+    def __init__(self, duty: DutyCycle, *, required_life: float = 7000.0, max_motor_speed: float | None = None,
+                 chart: bool = True):
         self.base = duty
+        self.chart = chart
+        cell = dict(layout=widgets.Layout(width="150px"), style={"description_width": "55px"})
+        self.phase_torque = [widgets.FloatText(value=float(v), description=f"{n[:8]} T", **cell) for n, v in zip(duty.names, duty.torque)]
+        self.phase_speed = [widgets.FloatText(value=float(v), description="n", **cell) for v in duty.speed]
+        self.phase_duration = [widgets.FloatText(value=float(v), description="t", **cell) for v in duty.duration]
         self.torque_scale = widgets.FloatSlider(value=1.0, min=0.2, max=3.0, step=0.05, description="torque ×")
         self.speed_scale = widgets.FloatSlider(value=1.0, min=0.2, max=3.0, step=0.05, description="speed ×")
         self.life = widgets.FloatText(value=required_life, description="life [h]")
         self.motor = widgets.FloatText(value=max_motor_speed or 0.0, description="motor r/min", tooltip="0: no motor limit")
         self.models = widgets.SelectMultiple(options=list(MODELS), value=list(MODELS), description="models")
         self.output = widgets.Output()
+        self.chart_output = widgets.Output()
         self.verdict = widgets.HTML()
         self.ranked: pd.DataFrame | None = None
+        self.chart_margins: pd.Series | None = None
         self.error: str | None = None
-        for w in (self.torque_scale, self.speed_scale, self.life, self.motor, self.models):
+        for w in (*self.phase_torque, *self.phase_speed, *self.phase_duration, self.torque_scale, self.speed_scale,
+                  self.life, self.motor, self.models):
             w.observe(lambda change: self.update(), names="value")
         self.update()
 
     @property
     def duty(self) -> DutyCycle:
-        """The base duty scaled by the sliders."""
-        b = self.base
-        radial = None if b.radial_load is None else b.radial_load
-        axial = None if b.axial_load is None else b.axial_load
+        """The phase table scaled by the sliders (bearing loads and the momentary event from the base duty)."""
+        b, kT, kn = self.base, self.torque_scale.value, self.speed_scale.value
         m = b.momentary
-        momentary = None if m is None else (m.torque * self.torque_scale.value, m.speed * self.speed_scale.value,
-                                            m.duration, m.occurrences)
-        return DutyCycle(b.torque * self.torque_scale.value, b.speed * self.speed_scale.value, b.duration,
-                         names=b.names, radial_load=radial, axial_load=axial, radial_arm=b.radial_arm,
-                         axial_arm=b.axial_arm, momentary=momentary,
+        momentary = None if m is None else (m.torque * kT, m.speed * kn, m.duration, m.occurrences)
+        return DutyCycle([w.value * kT for w in self.phase_torque], [w.value * kn for w in self.phase_speed],
+                         [w.value for w in self.phase_duration], names=b.names, radial_load=b.radial_load,
+                         axial_load=b.axial_load, radial_arm=b.radial_arm, axial_arm=b.axial_arm, momentary=momentary,
                          oscillation=None if b.oscillation is None else (b.oscillation.oscillations_per_minute, b.oscillation.half_angle))
 
     def update(self) -> pd.DataFrame | None:
@@ -142,9 +149,25 @@ class SelectionExplorer:
         best = self.best
         self.verdict.value = (f"<b>error:</b> {self.error}" if self.error else
                               f"<b>best: {best}</b>" if best else "<b>no variant passes</b>")
-        if self.ranked is not None:
+        if self.ranked is not None and self.error is None:
             _show(self.output, self.summary())
+            self.chart_margins = self.margins(str(self.ranked.iloc[0]["code"]))
+            if self.chart:
+                _show(self.chart_output, self._margin_figure())
         return self.ranked
+
+    def _margin_figure(self):
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=(6, 3.6))
+        ax = fig.add_subplot()
+        m = (100 * self.chart_margins.clip(upper=5.0)).sort_values()
+        ax.barh(m.index, m.to_numpy(), color=["#b00020" if v < 0 else "#2e7d32" for v in m.to_numpy()])
+        ax.axvline(0, color="black", linewidth=0.8)
+        ax.set(xlabel="margin [%] (capped at 500)", title=f"{self.ranked.iloc[0]['code']}: margin per check")
+        ax.tick_params(labelsize=7)
+        fig.tight_layout()
+        return fig
 
     @property
     def best(self) -> str | None:
@@ -169,8 +192,10 @@ class SelectionExplorer:
         return pd.Series({n: row[f"{n}_margin"] for n in names}).dropna()
 
     def widget(self) -> widgets.Widget:
-        return widgets.VBox([widgets.HBox([self.torque_scale, self.speed_scale]),
-                             widgets.HBox([self.life, self.motor, self.models]), self.verdict, self.output])
+        table = widgets.VBox([widgets.HBox([t, n, d]) for t, n, d in zip(self.phase_torque, self.phase_speed, self.phase_duration)])
+        return widgets.VBox([table, widgets.HBox([self.torque_scale, self.speed_scale]),
+                             widgets.HBox([self.life, self.motor, self.models]), self.verdict,
+                             widgets.HBox([self.output, self.chart_output])])
 
 
 class StiffnessExplorer:

@@ -230,3 +230,22 @@ def test_shipped_demo_figure_is_marked_synthetic_and_digitizes_back():
         x = pts[:, 0]
         expected = eval(curve["formula"], {"exp": np.exp, "x": x})  # the formula recorded beside the image
         assert np.abs(pts[:, 1] - expected).max() / 60.0 <= 3e-3, name
+
+
+def test_to_csv_writes_a_folder_csfmini_reads(tmp_path):
+    fig = synthetic_figure(tmp_path / "f.png", kind="no_load")
+    cal = Calibration.from_points(fig["corners"]["pixels"], fig["corners"]["values"], "linear", "log")
+    rec = Digitization.start(tmp_path / "f.png", cal, figure="synthetic no-load")
+    for speed, color in zip((500, 1000, 2000, 3500), fig["colors"]):
+        rec.add(f"{speed}", trace_color(fig["image"], color, cal)[::25])
+    out = tmp_path / "mine"
+    path = rec.to_csv(out, "no_load_running_torque", "ambient_temperature_C", "no_load_running_torque_Ncm",
+                      {f"{s}": {"size": 8, "input_speed_rpm": s} for s in (500, 1000, 2000, 3500)},
+                      uncertainty={"uncertainty_Ncm": 0.01})
+    assert path == out / "no_load_running_torque.csv"
+    v = csfmini.gear("CSF-8-100").no_load_running_torque(1000.0, 20.0, return_uncertainty=True, data_dir=out)
+    assert v.source == "digitized"
+    assert csfmini.units.to_Ncm(v.value) == pytest.approx(fig["functions"][1](20.0), rel=0.02)
+    with pytest.raises(DigitizeError, match=r"needs the column\(s\) \['size'\]"):
+        rec.to_csv(out, "no_load_running_torque", "ambient_temperature_C", "no_load_running_torque_Ncm",
+                   {"500": {"input_speed_rpm": 500}}, uncertainty={"uncertainty_Ncm": 0.01})

@@ -179,3 +179,21 @@ def test_positioning_budget():
     assert gear("CSF-14-50-1U").positioning_budget(4.0, oldham=False)["backlash"] == 0.0
     with pytest.raises(CatalogError, match="oldham=False"):
         gear("CSF-5-50-1U").positioning_budget(0.1)
+
+
+def test_bolt_check_against_tables_21_to_23():
+    """CSF-11-50-2XH-F: case bolts carry 16 N·m (Table 22), the output flange 26 N·m (Table 23)."""
+    c = gear("CSF-11-50-2XH-F").check_bolts(20.0)
+    assert c.loc["case", "capacity"] == 16 and c.loc["output_flange", "capacity"] == 26
+    assert c.loc["case", "margin"] == pytest.approx(16 / 20 - 1) and not c.loc["case", "holds"]
+    assert c.loc["output_flange", "holds"] and c.loc["output_flange", "bolts"] == "6 x M3"
+    assert gear("CSF-14-100-1U").check_bolts(57.0).loc["case", "margin"] == pytest.approx(0.0)  # Table 21: 57 N·m
+    with pytest.raises(csfmini.InvalidInputError, match="torque must be finite"):
+        gear("CSF-14-100-1U").check_bolts(float("nan"))
+
+
+def test_input_power():
+    g = gear("CSF-8-100-2XH-F")
+    P_out = 2.0 * (1000.0 / 100) * 2 * math.pi / 60
+    assert g.input_power(2.0, 1000.0, 20.0) == pytest.approx(P_out / g.efficiency(1000.0, 20.0, 2.0))
+    assert g.input_power(2.0, 1000.0, 20.0) - P_out == pytest.approx(g.power_loss(2.0, 1000.0, 20.0))

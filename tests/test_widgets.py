@@ -140,3 +140,16 @@ def test_design_review_updates_and_exports(tmp_path, monkeypatch):
     assert r.verdict_text in text.replace("&#x27;", "'")
     r.export_button.click()
     assert "written" in r.export_status.value and (tmp_path / "design_review_CSF-14-80-1U.html").exists()  # torque[0] is still 12 N·m
+
+
+def test_selection_explorer_phase_table_and_margin_chart():
+    w = SelectionExplorer(pick_and_place(), max_motor_speed=6000)
+    assert w.chart_margins["momentary_count"] == pytest.approx(1.0)  # the best candidate's margins drive the chart
+    assert len(w.chart_output.outputs) == 1
+    # edit the acceleration torque in the phase table: 9 N·m gives Tav = (2292 / 30)^(1/3) = 4.243 N·m;
+    # CSF-11-50 now fails (peak 9 > 8.3), CSF-11-100 holds: 7000 (5 / 4.243)^3 (2 / 3) = 7636 h
+    w.phase_torque[0].value = 9.0
+    assert w.duty.torque[0] == 9.0 and w.best == "CSF-11-100-1U"
+    assert set(w.chart_margins.index) >= {"average_torque", "peak_torque", "wave_generator_life"}
+    w.phase_duration[3].value = -0.4  # a bad cell: the error names the phase and the field
+    assert "phase 4 ('dwell'): duration must be >= 0" in w.verdict.value
