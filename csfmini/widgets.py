@@ -250,7 +250,7 @@ class DigitizerWidget:
     """Digitize a figure in a notebook: click reference points, trace by colour or click points,
     and overlay the resulting interpolator on the image to check it by eye.
 
-    Clicks need the ipympl backend (``%matplotlib widget``); every action is also a method
+    The image sits on an ipympl canvas, so it is clickable in JupyterLab; every action is also a method
     (:meth:`add_reference`, :meth:`add_point`, :meth:`calibrate`, :meth:`trace`, :meth:`overlay`)
     that the click handler calls, so the widget works, and is tested, without a browser.
 
@@ -290,16 +290,19 @@ class DigitizerWidget:
 
     @staticmethod
     def _make_figure(Figure):
-        try:  # an interactive canvas where ipympl is active
-            import matplotlib.pyplot as plt
-
-            if "ipympl" in plt.get_backend() or "widget" in plt.get_backend():
-                fig = plt.figure(figsize=(9, 6.75))
-                fig.add_subplot()
-                return fig
-        except ImportError:  # pragma: no cover
-            pass
+        """A figure on an ipympl canvas (clickable in JupyterLab, whatever the notebook's backend);
+        a plain figure where ipympl is missing."""
         fig = Figure(figsize=(9, 6.75))
+        try:
+            from ipympl.backend_nbagg import Canvas, FigureManager
+        except ImportError:  # pragma: no cover - ipympl is a dependency
+            fig.add_subplot()
+            return fig
+        import warnings
+
+        with warnings.catch_warnings():  # ipympl's toolbar trips a traitlets deprecation of its own
+            warnings.filterwarnings("ignore", message="Passing unrecognized arguments to super", category=DeprecationWarning)
+            FigureManager(Canvas(fig), 0)
         fig.add_subplot()
         return fig
 
@@ -392,7 +395,7 @@ class DigitizerWidget:
 
     def widget(self) -> widgets.Widget:
         canvas = self.figure.canvas if isinstance(self.figure.canvas, widgets.DOMWidget) else widgets.HTML(
-            "<i>clicks need %matplotlib widget (ipympl); use add_reference/add_point meanwhile</i>")
+            "<i>clicks need ipympl; use add_reference/add_point meanwhile</i>")
         return widgets.VBox([widgets.HBox([self.mode, self.ref_x, self.ref_y]),
                              widgets.HBox([self.color, self.tolerance, self.name, self.trace_button]),
                              self.message, canvas])

@@ -88,7 +88,8 @@ def test_digitizer_widget_end_to_end(tmp_path):
     assert np.abs(path - truth_px).max() < 2.0  # the overlay lies on the drawn curve, within 2 px
     rec = w.record(figure="synthetic")
     assert set(rec.datasets) == {"2000 r/min", "clicked points"} and len(rec.sha256) == 64
-    assert "clicks need" in w.widget().children[-1].value  # no ipympl canvas in a plain test process
+    import ipywidgets
+    assert isinstance(w.widget().children[-1], ipywidgets.DOMWidget)  # the clickable ipympl canvas
 
 
 def test_bearing_explorer_shows_every_intermediate_number():
