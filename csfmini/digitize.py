@@ -635,10 +635,7 @@ def synthetic_figure(path=None, *, kind: str = "efficiency", rotation: float = 0
     """
     import io
 
-    import matplotlib
-
-    matplotlib.use("Agg", force=False)
-    from matplotlib.figure import Figure
+    from matplotlib.figure import Figure  # no pyplot: the global backend is left alone
     from PIL import Image
 
     choice("kind", kind, ("efficiency", "no_load"))
@@ -662,7 +659,6 @@ def synthetic_figure(path=None, *, kind: str = "efficiency", rotation: float = 0
     for f, color, label in zip(functions, SYNTHETIC_COLORS, ("500", "1000", "2000", "3500")):
         ax.plot(x, f(x), color=color, linewidth=2.0)
         ax.text(32.0, f(32.0) * (1.15 if log else 1.0) + (0 if log else 1.2), f"{label} r/min", color="black", fontsize=9)
-    fig.canvas.draw() if hasattr(fig.canvas, "draw") else None
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
     buf.seek(0)

@@ -104,8 +104,8 @@ def _family(frame: pd.DataFrame, y: str, *, yscale="linear", name=""):
 
 
 @functools.lru_cache(maxsize=32)
-def _efficiency_families(size: int, ratio: int, path_key: str):
-    data = curve_data("efficiency", path_key or None)
+def _efficiency_families(size: int, ratio: int, folder: str, stamp: float):
+    data = curve_data("efficiency", folder)
     d = data[(data["size"] == size) & (data["ratio"] == ratio)]
     if d.empty:
         raise CatalogError(f"no efficiency curve for CSF-{size}-{ratio} in {data.attrs['path']}")
@@ -115,16 +115,16 @@ def _efficiency_families(size: int, ratio: int, path_key: str):
 
 
 @functools.lru_cache(maxsize=8)
-def _compensation_curves(path_key: str):
-    d = curve_data("efficiency_compensation", path_key or None)
+def _compensation_curves(folder: str, stamp: float):
+    d = curve_data("efficiency_compensation", folder)
     kw = dict(name="efficiency compensation coefficient (figure 9)", x_name="torque_ratio")
     return (Curve(d["torque_ratio"], d["compensation_coefficient"], **kw), Curve(d["torque_ratio"], d["uncertainty"], **kw),
             d.attrs["provenance"].get("source", "unknown"))
 
 
 @functools.lru_cache(maxsize=8)
-def _no_load_families(size: int, path_key: str):
-    data = curve_data("no_load_running_torque", path_key or None)
+def _no_load_families(size: int, folder: str, stamp: float):
+    data = curve_data("no_load_running_torque", folder)
     d = data[data["size"] == size]
     if d.empty:
         raise CatalogError(f"no no-load running torque curve for size {size} in {data.attrs['path']}")
@@ -133,10 +133,12 @@ def _no_load_families(size: int, path_key: str):
             _family(d, "uncertainty_Ncm", yscale="log", name=name), data.attrs["provenance"].get("source", "unknown"))
 
 
-def _key(data_dir) -> str:
-    from .curves import curve_dir
+def _key(data_dir, name: str) -> tuple[str, float]:
+    """Cache key of a curve's interpolators: its folder and the file's modification time, so an
+    edited or replaced file is read again."""
+    from .curves import _file, curve_dir
 
-    return str(curve_dir(data_dir))
+    return str(curve_dir(data_dir)), _file(name, data_dir).stat().st_mtime
 
 
 def efficiency_at_rated_torque(size: int, ratio: int, input_speed, ambient_temperature, *, data_dir=None) -> CurveValue:
@@ -167,7 +169,7 @@ def efficiency_at_rated_torque(size: int, ratio: int, input_speed, ambient_tempe
     from .gear import Gear
 
     Gear(int(size), int(ratio))  # an unknown size or ratio names the valid ones
-    eta, u, source = _efficiency_families(int(size), int(ratio), _key(data_dir))
+    eta, u, source = _efficiency_families(int(size), int(ratio), *_key(data_dir, "efficiency"))
     return CurveValue(result(np.asarray(eta(input_speed, ambient_temperature)) / 100.0),
                       result(np.asarray(u(input_speed, ambient_temperature)) / 100.0), source)
 
@@ -190,7 +192,7 @@ def compensation_coefficient(torque_ratio, *, data_dir=None) -> CurveValue:
     0.99
     """
     a = as_array("torque_ratio", torque_ratio, "1", "nonnegative")
-    ke, u, source = _compensation_curves(_key(data_dir))
+    ke, u, source = _compensation_curves(*_key(data_dir, "efficiency_compensation"))
     below = np.minimum(a, ke.domain[1])
     value = np.where(a >= 1.0, 1.0, np.asarray(ke(below)))
     unc = np.where(a >= 1.0, 0.0, np.asarray(u(below)))
@@ -222,6 +224,6 @@ def no_load_running_torque(size: int, ratio: int, input_speed, ambient_temperatu
     from .gear import Gear
 
     comp = Gear(int(size), int(ratio)).no_load_running_torque_compensation  # validates size and ratio first
-    base, u, source = _no_load_families(int(size), _key(data_dir))
+    base, u, source = _no_load_families(int(size), *_key(data_dir, "no_load_running_torque"))
     return CurveValue(result(np.asarray(base(input_speed, ambient_temperature)) / 100.0 + comp),
                       result(np.asarray(u(input_speed, ambient_temperature)) / 100.0), source)

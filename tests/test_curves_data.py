@@ -179,3 +179,15 @@ def test_unknown_variant_names_the_valid_choices():
         efficiency_at_rated_torque(16, 100, 1000.0, 20.0)
     with pytest.raises(csfmini.InvalidCodeError, match="valid ratios for size 8: 30, 50, 100"):
         no_load_running_torque(8, 80, 1000.0, 20.0)
+
+
+def test_an_edited_curve_file_is_read_again(tmp_path):
+    import os
+    d = curve_data("efficiency")
+    d.to_csv(tmp_path / "efficiency.csv", index=False)
+    g = csfmini.gear("CSF-8-100-1U")
+    before = g.efficiency(1000.0, 20.0, 2.4, data_dir=tmp_path)
+    d.assign(efficiency_percent=60.0).to_csv(tmp_path / "efficiency.csv", index=False)
+    st = (tmp_path / "efficiency.csv").stat()
+    os.utime(tmp_path / "efficiency.csv", (st.st_atime, st.st_mtime + 10))  # a later save
+    assert before == pytest.approx(0.77) and g.efficiency(1000.0, 20.0, 2.4, data_dir=tmp_path) == pytest.approx(0.60)

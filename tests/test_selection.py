@@ -202,3 +202,13 @@ def test_select_reports_efficiency_at_an_ambient_temperature():
     assert np.isnan(out["efficiency_min"]) and "input_speed" in out["efficiency_note"] and "[500, 3500]" in out["efficiency_note"]
     with pytest.raises(InvalidInputError, match="ambient_temperature must be finite"):
         csfmini.select(d, ambient_temperature=float("nan"))
+
+
+def test_oscillating_duty_uses_equation_16():
+    """With an oscillation the bearing life is eq. 16: 1e6/(60 n1) (90/φ) (C/(fw Pc))^(10/3)."""
+    d = DutyCycle([2.0, -2.0], [10.0, 10.0], [1.0, 1.0], radial_load=100.0, radial_arm=0.02, oscillation=(10.0, 45.0))
+    row = csfmini.select(d, load_factor=1.2).set_index("code").loc["CSF-11-50-1U"]
+    ob = csfmini.gear("CSF-11-50-1U").output_bearing
+    Pc = csfmini.dynamic_equivalent_load(100.0, 0.0, 0.02, 0.0, ob.offset, ob.pitch_diameter)
+    expected = csfmini.oscillating_bearing_life(ob.dynamic_rating, Pc, 10.0, 45.0, load_factor=1.2)
+    assert row["bearing_life_value"] == pytest.approx(expected, rel=1e-12)
