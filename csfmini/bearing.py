@@ -201,7 +201,7 @@ def output_bearing_life(dynamic_rating, equivalent_load, average_output_speed, l
     average_output_speed : array_like
         Average output speed Nav (equation 12) [r/min], > 0.
     load_factor : array_like, optional
-        Load coefficient fw (list 3), 1 to 3: 1-1.2 steady, 1.2-1.5 normal, 1.5-3 impact.
+        Load coefficient fw (list 3) [-], 1 to 3: 1-1.2 steady, 1.2-1.5 normal, 1.5-3 impact.
 
     Returns
     -------
@@ -236,7 +236,7 @@ def oscillating_bearing_life(dynamic_rating, equivalent_load, oscillations_per_m
     half_angle : array_like
         Half the oscillation angle φ [degrees], 0 < φ <= 180, as the catalog has it.
     load_factor : array_like, optional
-        Load coefficient fw (list 3), 1 to 3.
+        Load coefficient fw (list 3) [-], 1 to 3.
 
     Returns
     -------

@@ -76,6 +76,14 @@ def load_image(path) -> np.ndarray:
     ------
     ImageError
         When the file is missing or is not a readable image.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> path = pathlib.Path(tempfile.mkdtemp()) / "figure.png"
+    >>> _ = synthetic_figure(path, size=(800, 600))
+    >>> load_image(path).shape
+    (600, 800, 3)
     """
     from PIL import Image, UnidentifiedImageError
 
@@ -92,6 +100,11 @@ def load_image(path) -> np.ndarray:
 
 def parse_color(color) -> np.ndarray:
     """An RGB colour in [0, 1] from ``"#1f77b4"``, ``(31, 119, 180)`` or ``(0.12, 0.47, 0.71)``.
+
+    Parameters
+    ----------
+    color : str or sequence of 3 numbers
+        A hex string, or RGB as 0-255 integers or 0-1 fractions.
 
     Examples
     --------
@@ -346,11 +359,22 @@ def _chains(match: np.ndarray, min_pixels: int, max_gap: int):
 def find_curves(image, color, *, tolerance: float = 0.15, mask=None, box=None, min_pixels: int = 30, max_gap: int = 40) -> list[dict]:
     """The curves of one colour in an image, top to bottom: their pixel extents and sizes.
 
+    Parameters
+    ----------
+    image, color, tolerance, mask, box, min_pixels, max_gap
+        As in :func:`trace_color`.
+
     Returns
     -------
     list of dict
         ``x0, x1`` (columns), ``y_mean`` (row) and ``pixels`` of each curve, in the order that
         :func:`trace_color`'s ``component`` counts them.
+
+    Examples
+    --------
+    >>> fig = synthetic_figure(size=(800, 600))
+    >>> len(find_curves(fig["image"], fig["colors"][0]))
+    1
     """
     match, _, _, (ox, oy) = _color_mask(image, color, tolerance, mask, box)
     _, chains = _chains(match, min_pixels, max_gap)
@@ -399,6 +423,14 @@ def trace_color(image, color, calibration: Calibration, tolerance: float = 0.15,
     Raises
     ------
     ColorNotFoundError, AmbiguousCurveError, DigitizeError
+
+    Examples
+    --------
+    >>> fig = synthetic_figure(size=(800, 600))
+    >>> cal = Calibration.from_points(fig["corners"]["pixels"], fig["corners"]["values"])
+    >>> points = trace_color(fig["image"], fig["colors"][0], cal)
+    >>> bool(abs(points[:, 1] - fig["functions"][0](points[:, 0])).max() < 0.3)  # % efficiency
+    True
     """
     match, dist, tol, (ox, oy) = _color_mask(image, color, tolerance, mask, box)
     labels, chains = _chains(match, min_pixels, max_gap)
@@ -632,6 +664,12 @@ def synthetic_figure(path=None, *, kind: str = "efficiency", rotation: float = 0
         ``image`` (H, W, 3) array, ``functions`` (callables y(x)), ``colors``, ``xscale``,
         ``yscale``, ``xlim``, ``ylim``, ``corners`` (pixel positions of the four plot corners
         and their values: reference points), ``path``.
+
+    Examples
+    --------
+    >>> fig = synthetic_figure(kind="no_load", size=(800, 600))
+    >>> fig["image"].shape, fig["yscale"], fig["corners"]["values"][2].tolist()
+    ((600, 800, 3), 'log', [40.0, 100.0])
     """
     import io
 

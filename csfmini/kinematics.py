@@ -68,7 +68,8 @@ def speed_ratio(R, fixed, input, output):
 
 
 def differential_speed(R, *, wave_generator=None, flexspline=None, circular_spline=None):
-    """Speed of the third element when two are driven: the differential arrangement.
+    """Speed of the third element when two are driven: the differential arrangement (catalog p. 04-05,
+    driving configurations).
 
     Solves R·(ω_FS - ω_WG) = (R + 1)·(ω_CS - ω_WG) for the element left out.
 
@@ -110,7 +111,7 @@ def differential_speed(R, *, wave_generator=None, flexspline=None, circular_spli
 
 
 def flexspline_teeth(R):
-    """Number of flexspline teeth Zf = 2R (Zc - Zf = 2, R = Zf / (Zc - Zf)).
+    """Number of flexspline teeth Zf = 2R (Zc - Zf = 2, R = Zf / (Zc - Zf); catalog p. 04, principle).
 
     Parameters
     ----------
@@ -135,7 +136,7 @@ def flexspline_teeth(R):
 
 
 def circular_spline_teeth(R):
-    """Number of circular spline teeth Zc = Zf + 2 = 2R + 2.
+    """Number of circular spline teeth Zc = Zf + 2 = 2R + 2 (catalog p. 04, principle).
 
     Parameters
     ----------

@@ -76,7 +76,8 @@ def torsion_angle(torque, T1, T2, K1, K2, K3):
 
 
 def torque_for_angle(angle, T1, T2, K1, K2, K3):
-    """Output torque that winds the gear up by a given angle: the inverse of :func:`torsion_angle`.
+    """Output torque that winds the gear up by a given angle: the inverse of :func:`torsion_angle`
+    (the three-segment model of Tables 14-16).
 
     Parameters
     ----------
