@@ -5,13 +5,16 @@ PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+# One environment serves every target: the notebooks (JupyterLab, Voila), the digitizer (PDF
+# and images), pint, the tests, the docs site and the benchmarks' reference tool.
+EXTRAS := notebook,digitize,units,test,docs,bench
 
-.PHONY: venv lab test test-fast bench clean
+.PHONY: venv lab test test-fast bench docs clean
 
 $(STAMP): pyproject.toml environment.txt
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c environment.txt pip
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c environment.txt -e ".[test,units]"
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c environment.txt -e ".[$(EXTRAS)]"
 	touch $(STAMP)
 
 venv: $(STAMP)
@@ -36,5 +39,11 @@ bench: $(STAMP)
 	$(BIN)/python tests/benchmarks/run.py
 	$(BIN)/python tests/benchmarks/browser_round_trip.py
 
+# The documentation site, offline (stored notebook outputs, no intersphinx, no CDN); warnings are
+# errors. Then its browser check.
+docs: $(STAMP)
+	$(BIN)/sphinx-build -W --keep-going -b html docs docs/_build/html
+	$(BIN)/python -m pytest tests/test_docs_site.py -p no:cacheprovider
+
 clean:
-	rm -rf $(VENV) dist build
+	rm -rf $(VENV) dist build docs/_build

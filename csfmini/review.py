@@ -23,7 +23,7 @@ from .duty import DutyCycle
 from .errors import CatalogError
 from .gear import gear, gears
 from .selection import check, select
-from .widgets import _show
+from ._display import show as _show
 
 __all__ = ["DesignReview", "PHASES"]
 
