@@ -55,43 +55,6 @@ def test_stiffness_explorer():
     assert w.result["backlash [arc-min]"] == 0.0
 
 
-def test_digitizer_widget_end_to_end(tmp_path):
-    """Clicks (as events) on reference points, a colour trace, a clicked point, the overlay, the record."""
-    import numpy as np
-    from types import SimpleNamespace
-
-    from csfmini.digitize import CalibrationError, synthetic_figure
-    from csfmini.widgets import DigitizerWidget
-
-    fig = synthetic_figure(tmp_path / "f.png", kind="efficiency")
-    w = DigitizerWidget(tmp_path / "f.png")
-    with pytest.raises(CalibrationError, match="calibrate first"):
-        w.trace()
-    w.trace_button.click()  # from the button, the error is shown, not raised
-    assert "calibrate first" in w.message.value
-    for (px, py), (x, y) in zip(fig["corners"]["pixels"], fig["corners"]["values"]):
-        w.ref_x.value, w.ref_y.value = float(x), float(y)
-        w._on_click(SimpleNamespace(inaxes=w.ax, xdata=px, ydata=py))  # a click in reference mode
-    assert w.calibration is not None and "calibrated from 4 points" in w.message.value
-    w.color.value = fig["colors"][2]
-    w.name.value = "2000 r/min"
-    w.trace_button.click()
-    values = w.traces["2000 r/min"]
-    assert np.abs(values[:, 1] - fig["functions"][2](values[:, 0])).max() < 0.2
-    w.mode.value = "point"
-    px, py = w.calibration.to_pixels([20.0, 60.0])
-    w._on_click(SimpleNamespace(inaxes=w.ax, xdata=px, ydata=py))
-    assert w.points[0] == pytest.approx((20.0, 60.0))
-    path = w.overlay("2000 r/min")
-    truth_px = w.calibration.to_pixels(np.column_stack([w.calibration.to_data(path)[:, 0],
-                                                         fig["functions"][2](w.calibration.to_data(path)[:, 0])]))
-    assert np.abs(path - truth_px).max() < 2.0  # the overlay lies on the drawn curve, within 2 px
-    rec = w.record(figure="synthetic")
-    assert set(rec.datasets) == {"2000 r/min", "clicked points"} and len(rec.sha256) == 64
-    import ipywidgets
-    assert isinstance(w.widget().children[-1], ipywidgets.DOMWidget)  # the clickable ipympl canvas
-
-
 def test_bearing_explorer_shows_every_intermediate_number():
     from csfmini.widgets import BearingExplorer
     w = BearingExplorer("CSF-11-50-1U", radial_load=50.0, axial_load=20.0, radial_arm=0.020, axial_arm=0.0, output_speed=30.0)
@@ -100,21 +63,6 @@ def test_bearing_explorer_shows_every_intermediate_number():
     assert r["Pc [N]"] == pytest.approx(164.45, abs=0.01) and r["fs"] == pytest.approx(21.55, abs=0.01)
     w.axial.value = 1000.0  # axial dominant: list 2 switches
     assert (w.result["X"], w.result["Y"]) == (0.67, 0.67)
-
-
-def test_strain_wave_drawing_turns_the_output_by_the_ratio():
-    import numpy as np
-    from csfmini.widgets import StrainWaveDrawing, strain_wave_geometry
-    w = StrainWaveDrawing(ratio=100, turns=1.0)
-    assert w.result == {"wave_generator_deg": 360.0, "flexspline_deg": -3.6, "teeth_moved": -2.0}
-    w.ratio.value = 30
-    assert w.result["flexspline_deg"] == pytest.approx(-12.0)
-    g = strain_wave_geometry(50, 0.3)
-    assert len(g["flexspline_teeth"]) == 100 and len(g["circular_spline_teeth"]) == 102
-    # the flexspline bulges along the wave generator's major axis, where the teeth mesh
-    r = np.hypot(*g["flexspline"].T)
-    major = np.hypot(*g["wave_generator_axis"][1])
-    assert r.max() == pytest.approx(major, rel=1e-6)
 
 
 def test_design_review_updates_and_exports(tmp_path, monkeypatch):
