@@ -35,12 +35,10 @@ def as_array(name: str, value: Any, unit: str, sign: str = "any") -> np.ndarray:
     ``sign`` is ``"any"``, ``"nonnegative"`` or ``"positive"``.
     """
     raw = magnitude(value, unit)
-    try:
-        arr = np.asarray(raw, dtype=float)
-    except (TypeError, ValueError):
-        raise InvalidInputError(
-            f"{name} must be a number or an array of numbers [{unit}], got {value!r}"
-        ) from None
+    if isinstance(raw, np.ndarray) and raw.dtype.kind in "fiu":
+        arr = raw.astype(float, copy=False)
+    else:
+        arr = _numbers(name, value, raw, unit)
     finite = np.isfinite(arr)
     if not finite.all():
         raise InvalidInputError(
@@ -53,6 +51,38 @@ def as_array(name: str, value: Any, unit: str, sign: str = "any") -> np.ndarray:
                 f"{name} must be {_SIGNS[sign][1]} [{unit}], got {_describe_bad(arr, bad)}"
             )
     return arr
+
+
+def _numbers(name: str, value: Any, raw: Any, unit: str) -> np.ndarray:
+    """``raw`` as floats, refusing what only looks numeric: strings, booleans, None."""
+    bad = InvalidInputError(f"{name} must be a number or an array of numbers [{unit}], got {value!r}")
+    try:
+        probe = np.asarray(raw)
+    except (TypeError, ValueError):
+        raise bad from None
+    if probe.dtype.kind in "bUSVMm":
+        raise bad
+    if probe.dtype.kind == "O" and any(isinstance(x, (str, bytes, bool, np.bool_)) or x is None for x in probe.ravel()):
+        raise bad
+    try:
+        return np.asarray(probe, dtype=float)
+    except (TypeError, ValueError):
+        raise bad from None
+
+
+def phase_arrays(**arrays: np.ndarray) -> list[np.ndarray]:
+    """Phase arrays of one duty (P,) or of an explicit batch (D, P), all of one shape.
+
+    A scalar serves every phase. Arrays of different shapes are refused rather than broadcast:
+    ``torque`` (3,) against ``speed`` (3, 1) would otherwise silently become a batch of 3 duties.
+    """
+    shapes = {k: np.shape(v) for k, v in arrays.items() if np.ndim(v) > 0}
+    if len(set(shapes.values())) > 1:
+        listed = ", ".join(f"{k} {s}" for k, s in shapes.items())
+        raise InvalidInputError(
+            f"phase arrays must have one shape, (P,) for one duty cycle or (D, P) for a batch; got {listed}"
+        )
+    return broadcast(**arrays)
 
 
 def in_range(name: str, arr: np.ndarray, unit: str, low: float, high: float) -> np.ndarray:

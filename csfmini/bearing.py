@@ -11,7 +11,7 @@ import warnings
 import numpy as np
 
 from ._validate import as_array, broadcast, in_range, result
-from .life import _phases
+from .life import _finite_sum, _phases
 
 __all__ = [
     "FrettingWarning", "max_moment_load", "average_bearing_load", "load_coefficients",
@@ -24,8 +24,65 @@ XY_THRESHOLD = 1.5  #: list 2: Faav / (Frav + 2 (Frav (Lr + R) + Faav La) / dp)
 LOAD_FACTOR_RANGE = (1.0, 3.0)  #: list 3: fw from steady operation (1) to impact and vibration (3)
 
 
+FRETTING_HALF_ANGLE = 5.0  #: [degrees] below this oscillation angle fretting corrosion may occur (p. 14)
+
+
 class FrettingWarning(UserWarning):
     """An oscillation half angle below 5°: lubricant may not circulate, fretting corrosion (p. 14)."""
+
+
+# -- kernels: unvalidated, vectorized; the public functions below and the selection call these ----
+def _power_mean(value, weight, total):
+    """(Σ w |F|^(10/3) / Σ w)^(3/10) along the last axis (equations 10, 11)."""
+    return ((weight * np.abs(value) ** LIFE_EXPONENT).sum(axis=-1) / total) ** (1.0 / LIFE_EXPONENT)
+
+
+def _moment(Fr, Fa, Lr, La, R):
+    """Mmax = Fr (Lr + R) + Fa La."""
+    return Fr * (Lr + R) + Fa * La
+
+
+def _dynamic_equivalent(Frav, Faav, Lr, La, R, dp):
+    """Equation 14 with list 2's X, Y: (Pc, X, Y)."""
+    X, Y, base = _xy(Frav, Faav, Lr, La, R, dp)
+    return X * base + Y * Faav, X, Y
+
+
+def _rotating_life(C, Pc, Nav, fw):
+    """Equation 13, L10 = 1e6 / (60 Nav) (C / (fw Pc))^(10/3)."""
+    return 1e6 / (60.0 * Nav) * (C / (fw * Pc)) ** LIFE_EXPONENT
+
+
+def _oscillating_life(C, Pc, n1, phi, fw):
+    """Equation 16, Loc = 1e6 / (60 n1) (90 / φ) (C / (fw Pc))^(10/3)."""
+    return 1e6 / (60.0 * n1) * (90.0 / phi) * (C / (fw * Pc)) ** LIFE_EXPONENT
+
+
+def _static_equivalent(Frmax, Famax, Mmax, dp):
+    """Equation 17, P0 = Frmax + 2 Mmax / dp + 0.44 Famax."""
+    return Frmax + 2.0 * Mmax / dp + 0.44 * Famax
+
+
+def warn_fretting(half_angle, stacklevel: int = 3) -> None:
+    """Warn (:class:`FrettingWarning`) where an oscillation half angle is below 5° (catalog p. 14).
+
+    Parameters
+    ----------
+    half_angle : array_like
+        Half the oscillation angle φ [degrees].
+    stacklevel : int, optional
+        Passed to :func:`warnings.warn`.
+
+    Examples
+    --------
+    >>> warn_fretting(45.0)  # nothing to say
+    """
+    phi = np.asarray(half_angle, dtype=float)
+    if (phi < FRETTING_HALF_ANGLE).any():
+        warnings.warn(
+            f"half_angle {float(phi.min()):g}° is below {FRETTING_HALF_ANGLE:g}°: lubricant may not circulate and "
+            "fretting corrosion may occur (catalog p. 14)", FrettingWarning, stacklevel=stacklevel,
+        )
 
 
 def max_moment_load(radial_load, axial_load, radial_arm, axial_arm, offset):
@@ -62,7 +119,7 @@ def max_moment_load(radial_load, axial_load, radial_arm, axial_arm, offset):
     La = as_array("axial_arm", axial_arm, "m", "nonnegative")
     R = as_array("offset", offset, "m", "nonnegative")
     Fr, Fa, Lr, La, R = broadcast(radial_load=Fr, axial_load=Fa, radial_arm=Lr, axial_arm=La, offset=R)
-    return result(Fr * (Lr + R) + Fa * La)
+    return result(_moment(Fr, Fa, Lr, La, R))
 
 
 def average_bearing_load(load, output_speed, duration):
@@ -90,7 +147,8 @@ def average_bearing_load(load, output_speed, duration):
     131.85
     """
     F, w, W, _ = _phases("load", load, "N", output_speed, duration)
-    return result(((w * np.abs(F) ** LIFE_EXPONENT).sum(axis=-1) / W) ** (1.0 / LIFE_EXPONENT))
+    with np.errstate(over="ignore", invalid="ignore"):
+        return result(_finite_sum("average bearing load", _power_mean(F, w, W)))
 
 
 def _equivalent_radial(Frav, Faav, Lr, La, R, dp):
@@ -152,7 +210,8 @@ def dynamic_equivalent_load(radial_load, axial_load, radial_arm, axial_arm, offs
     """Dynamic equivalent radial load on the output bearing (equation 14, list 2).
 
     Pc = X · (Frav + 2 (Frav (Lr + R) + Faav La) / dp) + Y · Faav, with X, Y from
-    :func:`load_coefficients`. (The text's equation 14 is garbled; NOTES.md gives this form.)
+    :func:`load_coefficients`. (The text's equation 14 is garbled; data/DERIVATIONS.md gives
+    the reading.)
 
     Parameters
     ----------
@@ -176,8 +235,7 @@ def dynamic_equivalent_load(radial_load, axial_load, radial_arm, axial_arm, offs
     316.2
     """
     Frav, Faav, Lr, La, R, dp = _bearing_args(radial_load, axial_load, radial_arm, axial_arm, offset, pitch_diameter)
-    X, Y, base = _xy(Frav, Faav, Lr, La, R, dp)
-    return result(X * base + Y * Faav)
+    return result(_dynamic_equivalent(Frav, Faav, Lr, La, R, dp)[0])
 
 
 def _life_args(dynamic_rating, equivalent_load, load_factor):
@@ -216,7 +274,7 @@ def output_bearing_life(dynamic_rating, equivalent_load, average_output_speed, l
     C, Pc, fw = _life_args(dynamic_rating, equivalent_load, load_factor)
     Nav = as_array("average_output_speed", average_output_speed, "r/min", "positive")
     C, Pc, fw, Nav = broadcast(dynamic_rating=C, equivalent_load=Pc, load_factor=fw, average_output_speed=Nav)
-    return result(1e6 / (60.0 * Nav) * (C / (fw * Pc)) ** LIFE_EXPONENT)
+    return result(_rotating_life(C, Pc, Nav, fw))
 
 
 def oscillating_bearing_life(dynamic_rating, equivalent_load, oscillations_per_minute, half_angle, load_factor=1.0):
@@ -253,12 +311,8 @@ def oscillating_bearing_life(dynamic_rating, equivalent_load, oscillations_per_m
     phi = in_range("half_angle", as_array("half_angle", half_angle, "deg", "positive"), "degrees", 0.0, 180.0)
     C, Pc, fw, n1, phi = broadcast(dynamic_rating=C, equivalent_load=Pc, load_factor=fw,
                                    oscillations_per_minute=n1, half_angle=phi)
-    if (phi < 5.0).any():
-        warnings.warn(
-            f"half_angle {float(phi.min()):g}° is below 5°: lubricant may not circulate and fretting "
-            "corrosion may occur (catalog p. 14)", FrettingWarning, stacklevel=2,
-        )
-    return result(1e6 / (60.0 * n1) * (90.0 / phi) * (C / (fw * Pc)) ** LIFE_EXPONENT)
+    warn_fretting(phi)
+    return result(_oscillating_life(C, Pc, n1, phi, fw))
 
 
 def static_equivalent_load(max_radial_load, max_axial_load, max_moment, pitch_diameter):
@@ -292,7 +346,7 @@ def static_equivalent_load(max_radial_load, max_axial_load, max_moment, pitch_di
     M = as_array("max_moment", max_moment, "N*m", "nonnegative")
     dp = as_array("pitch_diameter", pitch_diameter, "m", "positive")
     Fr, Fa, M, dp = broadcast(max_radial_load=Fr, max_axial_load=Fa, max_moment=M, pitch_diameter=dp)
-    return result(Fr + 2.0 * M / dp + 0.44 * Fa)
+    return result(_static_equivalent(Fr, Fa, M, dp))
 
 
 def static_safety_factor(static_rating, static_equivalent_load):

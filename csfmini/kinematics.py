@@ -12,16 +12,18 @@ All configurations follow from one relation (Willis' equation of the differentia
 
 from __future__ import annotations
 
+import functools
+
 import numpy as np
 
 from ._validate import as_array, broadcast, choice, result
+from .catalog import table
 from .errors import InvalidInputError, OutOfRangeError
 
 __all__ = ["ELEMENTS", "speed_ratio", "differential_speed", "flexspline_teeth", "circular_spline_teeth", "axial_force"]
 
 ELEMENTS = ("wave_generator", "flexspline", "circular_spline")
 SIZE_TO_PITCH_DIAMETER = 0.00254  #: D = size × 0.00254 m (axial force equation)
-AXIAL_FORCE_COEFFICIENT = 0.07  #: the 0.07 of F = 2 (T/D) 0.07 tan θ
 
 
 def _ratio(R):
@@ -155,21 +157,36 @@ def circular_spline_teeth(R):
     return flexspline_teeth(R) + 2
 
 
-def _axial_force_angle(ratio: np.ndarray) -> np.ndarray:
-    valid = (ratio == 30) | (ratio == 50) | (ratio >= 80)
+@functools.cache
+def _axial_force_rows() -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The axial force equation's rows (``axial_force.csv``): ratio from which a row applies,
+    angle θ [rad] and coefficient."""
+    t = table("axial_force").sort_values("ratio_min")
+    return (t["ratio_min"].to_numpy(dtype=float), np.radians(t["angle_deg"].to_numpy(dtype=float)),
+            t["coefficient"].to_numpy(dtype=float))
+
+
+def _axial_force_terms(ratio: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """θ [rad] and coefficient for each ratio: the row "30", "50" or "80 and up" of the table."""
+    ratio_min, angle, coefficient = _axial_force_rows()
+    row = np.searchsorted(ratio_min, ratio, side="right") - 1
+    exact_only = ratio_min[:-1]  # every row but the last serves its own ratio alone
+    valid = (row >= 0) & ((row == len(ratio_min) - 1) | np.isin(ratio, exact_only))
     if not valid.all():
-        bad = ratio[~valid].ravel()[0]
+        bad = np.asarray(ratio)[~valid].ravel()[0]
+        listed = ", ".join(f"{r:g}" for r in exact_only)
         raise OutOfRangeError(
-            f"ratio must be 30, 50, or 80 and above for the axial force equation (catalog p. 22), got {bad:g}"
+            f"ratio must be {listed}, or {ratio_min[-1]:g} and above for the axial force equation "
+            f"(catalog p. 22), got {bad:g}"
         )
-    return np.radians(np.where(ratio >= 80, 20.0, np.where(ratio >= 50, 30.0, 32.0)))
+    return angle[row], coefficient[row]
 
 
 def axial_force(output_torque, size, ratio):
     """Maximum axial force on the wave generator (catalog p. 22).
 
     F = 2 · (T / D) · 0.07 · tan θ, with D = size × 0.00254 m and θ = 32° (ratio 30), 30° (50),
-    20° (80 and up). Towards the flexspline's closed end when accelerating, out of the cup when
+    20° (80 and up); θ and the coefficient come from ``axial_force.csv``. Towards the flexspline's closed end when accelerating, out of the cup when
     decelerating; the motor shaft bearings must carry it.
 
     Parameters
@@ -197,5 +214,10 @@ def axial_force(output_torque, size, ratio):
     size = as_array("size", size, "1", "positive")
     ratio = as_array("ratio", ratio, "1", "positive")
     T, size, ratio = broadcast(output_torque=T, size=size, ratio=ratio)
-    D = size * SIZE_TO_PITCH_DIAMETER
-    return result(2.0 * (T / D) * AXIAL_FORCE_COEFFICIENT * np.tan(_axial_force_angle(ratio)))
+    angle, coefficient = _axial_force_terms(ratio)
+    return result(_axial_force(T, size * SIZE_TO_PITCH_DIAMETER, angle, coefficient))
+
+
+def _axial_force(T, D, angle, coefficient):
+    """F = 2 (T / D) k tan θ (kernel)."""
+    return 2.0 * (T / D) * coefficient * np.tan(angle)

@@ -8,12 +8,40 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validate import as_array, broadcast, result
+from ._validate import as_array, broadcast, phase_arrays, result
 from .errors import DutyCycleError
 
 __all__ = [
     "average_load_torque", "average_output_speed", "wave_generator_life", "momentary_torque_count",
 ]
+
+#: the selection procedure's ceiling on the allowable number of momentary peak torques
+MOMENTARY_COUNT_CEILING = 1.0e4
+
+
+# -- kernels: unvalidated, vectorized; the public functions below and the selection call these ----
+def _cube_mean(value, weight, total):
+    """(Σ w |v|³ / Σ w)^(1/3) along the last axis."""
+    a = np.abs(value)
+    return np.cbrt((weight * a * a * a).sum(axis=-1) / total)
+
+
+def _wave_generator_life(rated_torque, average_torque, average_input_speed, rated_life, rated_speed):
+    """Equation 9, Lh = Ln (Tr / Tav)³ (Nr / Nav)."""
+    return rated_life * (rated_torque / average_torque) ** 3 * (rated_speed / average_input_speed)
+
+
+def _momentary_count(input_speed, duration):
+    """Equation 8 with the selection procedure's ceiling: min(1e4, 1e4 / (2 (n/60) t))."""
+    return np.minimum(MOMENTARY_COUNT_CEILING, 1.0e4 / (2.0 * (input_speed / 60.0) * duration))
+
+
+def _finite_sum(name: str, total: np.ndarray) -> np.ndarray:
+    if not np.isfinite(total).all():
+        raise DutyCycleError(
+            f"the duty cycle's {name} overflows (is not finite): give phase values whose sums are finite numbers"
+        )
+    return total
 
 
 def _phases(value_name: str | None, value, unit: str, speed, duration):
@@ -24,17 +52,19 @@ def _phases(value_name: str | None, value, unit: str, speed, duration):
     n = as_array("output_speed", speed, "r/min")
     t = as_array("duration", duration, "s", sign="nonnegative")
     if value_name is None:
-        n, t = broadcast(output_speed=n, duration=t)
+        n, t = phase_arrays(output_speed=n, duration=t)
         v = n
     else:
         v = as_array(value_name, value, unit)
-        v, n, t = broadcast(**{value_name: v, "output_speed": n, "duration": t})
+        v, n, t = phase_arrays(**{value_name: v, "output_speed": n, "duration": t})
     if v.ndim == 0:
         v, n, t = v[None], n[None], t[None]
     if v.shape[-1] == 0:
         raise DutyCycleError(f"the duty cycle is empty: {value_name or 'output_speed'}, output_speed and duration need at least one phase")
-    weight = np.abs(n) * t
-    moving = weight.sum(axis=-1)
+    with np.errstate(over="ignore"):
+        weight = np.abs(n) * t
+        moving = _finite_sum("sum of |output_speed| x duration", weight.sum(axis=-1))
+        _finite_sum("total duration", t.sum(axis=-1))
     if (moving <= 0).any():
         raise DutyCycleError(
             "the duty cycle has no motion: sum of |output_speed| x duration is 0; "
@@ -73,8 +103,8 @@ def average_load_torque(torque, output_speed, duration):
     1.4422
     """
     T, w, W, _ = _phases("torque", torque, "N*m", output_speed, duration)
-    absT = np.abs(T)
-    return result(np.cbrt((w * absT * absT * absT).sum(axis=-1) / W))
+    with np.errstate(over="ignore", invalid="ignore"):
+        return result(_finite_sum("average load torque (cube sum)", _cube_mean(T, w, W)))
 
 
 def average_output_speed(output_speed, duration):
@@ -138,14 +168,16 @@ def wave_generator_life(rated_torque, average_torque, average_input_speed, rated
     Nr = as_array("rated_speed", rated_speed, "r/min", "positive")
     Tr, Tav, Nav, Ln, Nr = broadcast(rated_torque=Tr, average_torque=Tav, average_input_speed=Nav,
                                      rated_life=Ln, rated_speed=Nr)
-    return result(Ln * (Tr / Tav) ** 3 * (Nr / Nav))
+    return result(_wave_generator_life(Tr, Tav, Nav, Ln, Nr))
 
 
 def momentary_torque_count(input_speed, duration):
-    """Allowable number of momentary peak torques (equation 8).
+    """Allowable number of momentary peak torques (equation 8), at most 1e4.
 
     N = 1.0e4 / (2 · (n / 60) · t): the flexspline may see 1e4 such load reversals of its teeth
-    (two per input revolution) over its life.
+    (two per input revolution) over its life; the catalog's selection procedure allows at most
+    1.0e4 events however short they are, so N = min(1e4, equation 8). (The text drops the /60;
+    data/DERIVATIONS.md gives the reading.)
 
     Parameters
     ----------
@@ -163,8 +195,10 @@ def momentary_torque_count(input_speed, duration):
     --------
     >>> momentary_torque_count(3000.0, 0.05)
     2000.0
+    >>> momentary_torque_count(100.0, 0.01)  # equation 8 alone gives 3e4: the ceiling governs
+    10000.0
     """
     n = as_array("input_speed", input_speed, "r/min", "positive")
     t = as_array("duration", duration, "s", "positive")
     n, t = broadcast(input_speed=n, duration=t)
-    return result(1.0e4 / (2.0 * (n / 60.0) * t))
+    return result(_momentary_count(n, t))

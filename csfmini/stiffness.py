@@ -1,7 +1,7 @@
 """Torsion angle of the three-segment stiffness model, its inverse, and lost motion (p. 20-21).
 
 The catalog approximates the torque-windup curve by three lines of slope K1 (0 to T1), K2 (T1 to
-T2) and K3 (above T2). Its printed formulas have typos; the intended model (NOTES.md) is
+T2) and K3 (above T2). Its printed formulas have typos; the intended model (data/DERIVATIONS.md) is
 
 - T <= T1: θ = T / K1
 - T1 < T <= T2: θ = T1/K1 + (T - T1)/K2
@@ -17,7 +17,7 @@ import numpy as np
 from ._validate import as_array, broadcast, result
 from .errors import InvalidInputError
 
-__all__ = ["torsion_angle", "torque_for_angle", "lost_motion"]
+__all__ = ["torsion_angle", "torque_for_angle", "lost_motion", "natural_frequency"]
 
 
 def _segments(T1, T2, K1, K2, K3):
@@ -143,3 +143,40 @@ def lost_motion(torque, T1, T2, K1, K2, K3, hysteresis=0.0, backlash=0.0):
     windup = np.asarray(torsion_angle(np.abs(as_array("torque", torque, "N*m")), T1, T2, K1, K2, K3))
     windup, h, b = broadcast(windup=windup, hysteresis=h, backlash=b)
     return result(2.0 * windup + h + b)
+
+
+def _natural_frequency(K1, J):
+    """f = √(K1 / J) / (2π) (kernel)."""
+    return np.sqrt(K1 / J) / (2.0 * np.pi)
+
+
+def natural_frequency(K1, load_inertia):
+    """Natural frequency of a load inertia on the gear's torsional stiffness [Hz].
+
+    f = √(K1 / J) / (2π): the rule of thumb of Harmonic Drive's catalogs for the resonance of the
+    load on the gear, with the low-torque stiffness K1 (Tables 14-16, typical values) and the
+    input side held. Keep it well above the frequencies the control loop excites.
+
+    Parameters
+    ----------
+    K1 : array_like
+        Torsional stiffness below T1 [N·m/rad], > 0.
+    load_inertia : array_like
+        Moment of inertia of the load at the output J [kg·m²], > 0.
+
+    Returns
+    -------
+    float or numpy.ndarray
+        f [Hz].
+
+    Examples
+    --------
+    CSF-8-100-1U (K1 = 0.072e4 N·m/rad) with a 0.002 kg·m² load: √(720 / 0.002) / 2π = 95.5 Hz.
+
+    >>> round(natural_frequency(720.0, 0.002), 1)
+    95.5
+    """
+    K = as_array("K1", K1, "N*m/rad", "positive")
+    J = as_array("load_inertia", load_inertia, "kg*m^2", "positive")
+    K, J = broadcast(K1=K, load_inertia=J)
+    return result(_natural_frequency(K, J))

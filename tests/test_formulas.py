@@ -75,7 +75,7 @@ def test_duty_functions_vectorize_over_a_batch():
     (lambda: csfmini.average_load_torque([1.0, 2.0], [0, 0], [1, 1]), "no motion"),
     (lambda: csfmini.average_load_torque([1.0, 2.0], [10, 10], [0, 0]), "no motion"),
     (lambda: csfmini.average_output_speed([10, 10], [1, -1]), r"duration must be >= 0 \[s\], got -1.0 at index 1"),
-    (lambda: csfmini.average_load_torque([1.0, 2.0], [10, 10, 10], [1, 1]), "cannot be broadcast"),
+    (lambda: csfmini.average_load_torque([1.0, 2.0], [10, 10, 10], [1, 1]), "phase arrays must have one shape"),
     (lambda: csfmini.wave_generator_life(5.4, 0.0, 1000.0), r"average_torque must be > 0"),
     (lambda: csfmini.wave_generator_life(5.4, 1.0, -5.0), r"average_input_speed must be > 0"),
     (lambda: csfmini.momentary_torque_count(3000.0, 0.0), r"duration must be > 0"),
