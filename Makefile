@@ -9,6 +9,15 @@ STAMP  := $(VENV)/.installed
 # and images), pint, the tests, the docs site and the benchmarks' reference tool.
 EXTRAS := notebook,digitize,units,test,docs,bench
 
+# The docs site serves MathJax from a local copy (no CDN): this wheel ships MathJax 2.7. It belongs
+# in the docs extra of pyproject.toml; until it is there, the docs target installs it.
+DOCS_PACKAGES := jupyter-server-mathjax==0.2.6
+DOCS_STAMP    := $(VENV)/.docs-installed
+# Notebooks get matplotlib's inline backend from the kernel's environment, not from a
+# matplotlib.use() line in the reader's first cell (ipykernel's default, made explicit so a
+# MPLBACKEND set in the caller's shell cannot change the stored outputs).
+NB_ENV := MPLBACKEND=module://matplotlib_inline.backend_inline
+
 .PHONY: venv lab test test-fast bench docs clean
 
 $(STAMP): pyproject.toml environment.txt
@@ -23,14 +32,15 @@ venv: $(STAMP)
 ROOT_FLAG := $(if $(filter 0,$(shell id -u)),--allow-root,)
 
 lab: $(STAMP)
-	$(BIN)/jupyter lab --ip=127.0.0.1 --no-browser --notebook-dir=notebooks $(ROOT_FLAG)
+	$(NB_ENV) $(BIN)/jupyter lab --ip=127.0.0.1 --no-browser --notebook-dir=notebooks $(ROOT_FLAG)
 
 # The whole suite: unit, property and data tests, doctests of the package, the browser tests
 # (Voila and JupyterLab in Debian's chromium, which .ci/run installs), and the stored outputs of
-# every notebook under strict nbval.
+# every notebook under strict nbval. tests/test_docs_site.py checks the docs site when it has been
+# built (make docs), and skips, saying so, when it has not.
 test: $(STAMP)
 	$(BIN)/python -m pytest
-	$(BIN)/python -m pytest --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks/ -p no:cacheprovider
+	$(NB_ENV) $(BIN)/python -m pytest --nbval --nbval-sanitize-with notebooks/sanitize.cfg notebooks/ -p no:cacheprovider
 
 test-fast: $(STAMP)
 	$(BIN)/python -m pytest -m "not slow"
@@ -41,7 +51,11 @@ bench: $(STAMP)
 
 # The documentation site, offline (stored notebook outputs, no intersphinx, no CDN); warnings are
 # errors. Then its browser check.
-docs: $(STAMP)
+$(DOCS_STAMP): $(STAMP)
+	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c environment.txt $(DOCS_PACKAGES)
+	touch $(DOCS_STAMP)
+
+docs: $(DOCS_STAMP)
 	$(BIN)/sphinx-build -W --keep-going -b html docs docs/_build/html
 	$(BIN)/python -m pytest tests/test_docs_site.py -p no:cacheprovider
 

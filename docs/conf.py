@@ -1,0 +1,77 @@
+"""Sphinx configuration of the csfmini site: offline, warnings are errors (make docs).
+
+Offline means: notebooks rendered from their stored outputs (no execution), no intersphinx, no
+CDN. MathJax is served from a local copy (csfmini_docs copies it into _static/mathjax), the
+ipywidgets manager (loaded from a CDN by myst-nb by default) is not loaded: widget outputs are
+shown as their stored text, which is what a reader without a kernel gets anyway.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+DOCS = Path(__file__).resolve().parent
+ROOT = DOCS.parent
+sys.path.insert(0, str(DOCS / "_ext"))
+sys.path.insert(0, str(ROOT))
+
+import csfmini  # noqa: E402
+
+from csfmini_docs import mathjax_dir  # noqa: E402
+
+project = "csfmini"
+author = "csfmini contributors"
+copyright = "2026, csfmini contributors"
+version = release = csfmini.__version__
+
+extensions = [
+    "sphinx.ext.autodoc",
+    "sphinx.ext.mathjax",
+    "numpydoc",
+    "myst_nb",
+    "csfmini_docs",
+]
+
+root_doc = "index"
+source_suffix = {".rst": "restructuredtext", ".md": "myst-nb", ".ipynb": "myst-nb"}
+# docs/notebooks is a symlink to ../notebooks, so every notebook there (a new 09 too) is a page
+exclude_patterns = ["_build", "**/.ipynb_checkpoints", "screenshots", "_ext", "notebooks/sanitize.cfg"]
+
+# --- notebooks: stored outputs only
+nb_execution_mode = "off"
+nb_ipywidgets_js = {}  # the default loads require.js and the widget manager from CDNs
+nb_merge_streams = True
+myst_enable_extensions = ["dollarmath", "colon_fence"]
+myst_heading_anchors = 3
+
+# --- API: numpydoc renders the numpydoc sections; autodoc signatures, source order
+autodoc_member_order = "bysource"
+autodoc_typehints = "none"  # the docstrings say the types and units
+autodoc_default_options = {"undoc-members": False}
+numpydoc_show_class_members = False  # members are documented by autodoc :members: instead
+numpydoc_class_members_toctree = False
+numpydoc_xref_param_type = False
+
+# --- theme: pydata-sphinx-theme, nothing fetched from outside
+html_theme = "pydata_sphinx_theme"
+html_title = f"csfmini {release}"
+html_static_path: list[str] = []
+html_theme_options = {
+    "navigation_with_keys": False,
+    "show_toc_level": 2,
+    "header_links_before_dropdown": 6,
+    "icon_links": [],
+    "footer_start": ["copyright"],
+    "footer_end": ["sphinx-version"],
+}
+html_show_sourcelink = False
+html_last_updated_fmt = None
+
+# --- maths from a local MathJax 2 (the jupyter-server-mathjax wheel or Debian's libjs-mathjax)
+if mathjax_dir() is None:
+    raise RuntimeError("no local MathJax: pip install jupyter-server-mathjax (make docs does), "
+                       "or apt-get install libjs-mathjax; the site must not load it from a CDN")
+mathjax_path = "mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full"
+mathjax2_config = {"tex2jax": {"inlineMath": [["\\(", "\\)"]], "displayMath": [["\\[", "\\]"]],
+                               "processEscapes": True}}
