@@ -19,6 +19,7 @@ at the public edges and never travel inside.
 
 from __future__ import annotations
 
+import functools
 import math
 from typing import Any
 
@@ -30,7 +31,7 @@ __all__ = [
     "to_arcmin", "from_arcmin", "to_arcsec", "from_arcsec",
     "to_lbf", "from_lbf", "to_kgcm2", "from_kgcm2",
     "to_inlb_per_arcmin", "from_inlb_per_arcmin", "to_mm", "from_mm",
-    "magnitude",
+    "magnitude", "registry",
 ]
 
 INCH = 0.0254  #: one inch [m]
@@ -389,37 +390,154 @@ def from_mm(length):
     return _divide(length, 1000.0)
 
 
-# Units that csfmini's functions take, by the name pint knows them.
+# Units that csfmini's functions take: the name the code uses -> (pint expression, what it measures).
+# Speeds and frequencies are revolutions (cycles) per time: pint counts "1/min" and "Hz" as radians
+# per time (an angle is dimensionless to it), so a bare frequency is multiplied by one revolution
+# before it is converted (see :func:`magnitude`).
 _PINT_UNITS = {
-    "N*m": "newton * meter", "N": "newton", "m": "meter", "rad": "radian", "s": "second",
-    "r/min": "revolution / minute", "degC": "degC", "deg": "degree", "h": "hour",
-    "kg*m^2": "kilogram * meter ** 2", "N*m/rad": "newton * meter / radian", "1": "dimensionless",
+    "N*m": ("newton * meter", "torque"),
+    "N": ("newton", "force"),
+    "m": ("meter", "length"),
+    "rad": ("radian", "angle"),
+    "deg": ("degree", "angle"),
+    "s": ("second", "time"),
+    "h": ("hour", "time"),
+    "r/min": ("revolution / minute", "speed"),
+    "1/min": ("revolution / minute", "frequency"),
+    "Hz": ("revolution / second", "frequency"),
+    "rad/s": ("radian / second", "angular speed"),
+    "rad/s^2": ("radian / second ** 2", "angular acceleration"),
+    "degC": ("degC", "temperature"),
+    "kg*m^2": ("kilogram * meter ** 2", "moment of inertia"),
+    "N*m/rad": ("newton * meter / radian", "torsional stiffness"),
+    "1": ("dimensionless", "pure number"),
 }
 
 
-def magnitude(value: Any, unit: str) -> Any:
+@functools.lru_cache(maxsize=1)
+def registry():
+    """The :mod:`pint` unit registry for csfmini's users (needs the ``units`` extra).
+
+    csfmini never needs it itself: :func:`magnitude` converts a quantity in the registry it
+    came from. It is here so that scripts and notebooks share one registry.
+
+    Returns
+    -------
+    pint.UnitRegistry
+        One registry per process, created on the first call.
+
+    Raises
+    ------
+    ModuleNotFoundError
+        When pint is not installed (``pip install csfmini[units]``).
+
+    Examples
+    --------
+    >>> Q = registry().Quantity
+    >>> magnitude(Q([30, 60], "1/min"), "r/min", "speed").tolist()  # a bare frequency counts revolutions
+    [30.0, 60.0]
+    """
+    import pint  # optional dependency: only imported when quantities are used
+
+    return pint.UnitRegistry()
+
+
+def _is_quantity(value: Any) -> bool:
+    return hasattr(value, "to") and hasattr(value, "magnitude") and hasattr(value, "_REGISTRY")
+
+
+def _angle_exponent(reg, units) -> float:
+    """Power of radian in the root units of ``units`` (an angle is dimensionless to pint)."""
+    return dict(reg.get_root_units(units)[1]._units).get("radian", 0)
+
+
+def _bare_frequency(value) -> bool:
+    """1/[time]^k without an angle: "1/min", "Hz", "1/s**2"."""
+    dims = dict(value.dimensionality)
+    return set(dims) == {"[time]"} and dims["[time]"] < 0
+
+
+def _convert(value: Any, unit: str, name: str | None) -> Any:
+    from .errors import InvalidInputError
+
+    expression, kind = _PINT_UNITS[unit]
+    reg = value._REGISTRY
+    label = name or "value"
+    target = reg.parse_units(expression)
+    if value.dimensionality != target.dimensionality:
+        raise InvalidInputError(
+            f"{label} must be {_article(kind)} [{unit}], got {value} "
+            f"(dimension {value.dimensionality}, expected {target.dimensionality})"
+        )
+    want, have = _angle_exponent(reg, target), _angle_exponent(reg, value.units)
+    if want == 1 and have == 0 and _bare_frequency(value):
+        value = value * reg.revolution  # frequencies without an angle are revolutions (cycles)
+    elif want != have:
+        raise InvalidInputError(
+            f"{label} must be {_article(kind)} [{unit}], got {value}: give "
+            + ("a unit without an angle" if want == 0 else "an angle unit (rad, deg, arcmin, revolution)" if want > 0
+               else "a unit per angle (N*m/rad, N*m/arcmin)")
+        )
+    try:
+        out = value.to(target).magnitude
+    except Exception as exc:  # pint's OffsetUnitCalculusError and kin
+        raise InvalidInputError(f"{label} must be {_article(kind)} [{unit}], got {value} ({exc})") from None
+    return np.asarray(out, dtype=float) if np.ndim(out) else float(out)
+
+
+def _article(kind: str) -> str:
+    return ("an " if kind[0] in "aeiou" else "a ") + kind
+
+
+def magnitude(value: Any, unit: str, name: str | None = None) -> Any:
     """Strip a :mod:`pint` quantity to its magnitude in ``unit``; pass anything else through.
+
+    Speeds and frequencies count revolutions (cycles): a quantity in ``1/min``, ``Hz`` or
+    ``1/s`` (a frequency without an angle) is taken as revolutions per time, so
+    ``Q(30, "1/min")`` is 30 r/min and ``Q(1, "Hz")`` is 60 r/min, and ``Q(1, "rad/s")`` is
+    0.159 Hz. pint itself reads ``1/min`` as radians per minute, 2π times smaller. Any other
+    mismatch of angles (an angle given as a pure number, a stiffness in N·m) is refused, as is a
+    quantity of the wrong dimension. Temperatures may be offset units (``degC``, ``degF``, ``K``).
 
     Parameters
     ----------
     value : numeric, array_like or pint.Quantity
-        The value as the user gave it.
+        The value as the user gave it (a list of quantities is converted element by element).
     unit : str
         The SI unit the calling function works in, one of ``"N*m"``, ``"N"``, ``"m"``, ``"rad"``,
-        ``"s"``, ``"r/min"``, ``"degC"``, ``"deg"``, ``"h"``, ``"kg*m^2"``, ``"N*m/rad"``, ``"1"``.
+        ``"deg"``, ``"s"``, ``"h"``, ``"r/min"``, ``"1/min"`` (cycles per minute), ``"Hz"``
+        (cycles per second), ``"rad/s"``, ``"rad/s^2"``, ``"degC"``, ``"kg*m^2"``, ``"N*m/rad"``,
+        ``"1"``.
+    name : str, optional
+        The argument's name, for the error message.
 
     Returns
     -------
     numeric or numpy.ndarray
         ``value`` unchanged when it is not a quantity, else its magnitude in ``unit``.
 
+    Raises
+    ------
+    InvalidInputError
+        When a quantity has the wrong dimension, naming the argument and the unit expected
+        (``speed must be a speed [r/min], got 3 meter``).
+
     Examples
     --------
     >>> magnitude(2.0, "N*m")
     2.0
+    >>> Q = registry().Quantity
+    >>> magnitude(Q(1, "Hz"), "r/min"), round(magnitude(Q(1, "rad/s"), "Hz"), 4)
+    (60.0, 0.1592)
+    >>> magnitude(Q(3, "m"), "r/min", "speed")
+    Traceback (most recent call last):
+    ...
+    csfmini.errors.InvalidInputError: speed must be a speed [r/min], got 3 meter (dimension [length], expected 1 / [time])
     """
-    if hasattr(value, "to") and hasattr(value, "magnitude"):
-        return value.to(_PINT_UNITS[unit]).magnitude
-    if isinstance(value, (list, tuple)) and any(hasattr(v, "magnitude") for v in value):
-        return [magnitude(v, unit) for v in value]
+    if unit not in _PINT_UNITS:
+        raise KeyError(f"unit {unit!r} is not one csfmini converts to; valid: {', '.join(_PINT_UNITS)}")
+    if _is_quantity(value):
+        return _convert(value, unit, name)
+    if isinstance(value, (list, tuple)) and any(_is_quantity(v) for v in value):
+        return [_convert(v, unit, name) if _is_quantity(v) else v for v in value]
     return value
