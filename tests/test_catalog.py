@@ -13,7 +13,7 @@ EXPECTED = {
     "load_coefficients_XY", "load_factor", "static_safety", "starting_torque", "backdriving_torque",
     "positioning_accuracy", "no_load_running_torque_compensation", "torsional_stiffness",
     "hysteresis", "backlash", "assembly_tolerances", "input_bearings", "bolts", "unit_tolerances",
-    "axial_force", "greases", "models",
+    "axial_force", "greases", "models", "availability",
 }
 
 
@@ -57,3 +57,64 @@ def test_garbled_size_14_ratio_80_row_is_corrected():
     r = csfmini.table("rating").query("size == 14 and ratio == 80").iloc[0]
     assert (r["max_input_speed_rpm"], r["average_input_speed_limit_rpm"]) == (8500, 3500)
     assert (r["moment_of_inertia_1U_kgcm2"], r["moment_of_inertia_2XH_kgcm2"]) == (3.3e-2, 3.4e-2)
+
+
+def test_header_keys_are_documented_in_the_module():
+    from csfmini import catalog
+    for key in catalog.HEADER_KEYS:
+        assert f"``{key}``" in catalog.__doc__, f"header key {key!r} is not described in csfmini.catalog"
+
+
+def test_interpreted_cells_are_reported():
+    """Table 24 rows b-e for the 2XH-F, and the "Table 23" label (issue 9), are interpretations."""
+    from csfmini.catalog import interpreted
+    t, m = csfmini.table("unit_tolerances"), interpreted("unit_tolerances")
+    assert m.shape == t.shape and list(m.columns) == list(t.columns)
+    marked = t[m["tolerance_mm"]]
+    assert set(marked["symbol"]) == {"b", "c", "d", "e"} and set(marked["models"]) == {"2XH-F"}
+    assert len(marked) == 16 and not m.loc[t["models"] != "2XH-F"].any().any()
+    # the printed rows b-e stand for 1U and 2XH-J only; the 2XH-F rows repeat them
+    printed = t[(t["symbol"] == "b") & (t["models"] == "1U 2XH-J")]
+    assert printed["tolerance_mm"].tolist() == [0.020, 0.020, 0.030, 0.030]  # Table 24, line 984
+    assert t.attrs["interpreted"]["tolerance_mm"] == marked.index.tolist()
+    assert "interpreted" in csfmini.source("unit_tolerances")
+    b, mb = csfmini.table("bolts"), interpreted("bolts")
+    assert b.loc[mb["table"], "table"].tolist() == [23, 23, 23, 23] and mb.sum().sum() == 4
+
+
+def test_tables_without_interpretations_have_none():
+    from csfmini.catalog import interpreted
+    for name in ("rating", "torsional_stiffness", "output_bearing"):
+        assert not interpreted(name).any().any()
+        assert csfmini.table(name).attrs["interpreted"] == {}
+
+
+def test_bad_interpreted_line_is_refused(monkeypatch):
+    from csfmini import catalog
+    meta = {"interpreted": ["rows symbol=z, columns tolerance_mm: no such row"]}
+    with pytest.raises(RuntimeError, match="selects no cell"):
+        catalog._interpreted_mask("unit_tolerances", meta, csfmini.table("unit_tolerances", as_printed=True))
+    with pytest.raises(RuntimeError, match="not in the form"):
+        catalog._interpreted_mask("unit_tolerances", {"interpreted": ["rows b-e"]}, csfmini.table("unit_tolerances"))
+
+
+@pytest.mark.parametrize("name, qualifier", [
+    ("torsional_stiffness", "typical values"), ("hysteresis", "typical values"),
+    ("backlash", "maximum values"), ("starting_torque", "maximum values at 20 °C; typical values are about 1/2 to 1/3 of them"),
+    ("backdriving_torque", "maximum values at 20 °C; typical values are about 1/2 to 1/3 of them"),
+])
+def test_qualifiers_travel_with_the_numbers(name, qualifier):
+    assert csfmini.source(name)["qualifier"][0].split(" (")[0] == qualifier
+
+
+def test_conditions_scopes_and_remarks():
+    assert "2000 r/min" in csfmini.source("rating")["condition"][0]
+    assert csfmini.source("output_bearing")["scope"][0].startswith(
+        "allowable_radial_load_N, allowable_radial_load_lbf: models 1U 2XH-J (")
+    assert csfmini.source("assembly_tolerances")["scope"][0].startswith("all: models 2XH-F 2XH-J (")
+    assert any("reference" in r for r in csfmini.source("backdriving_torque")["remark"])
+    assert any("holding torque" in r for r in csfmini.source("backdriving_torque")["remark"])
+    assert any("normal operating cycle" in r for r in csfmini.source("rating")["remark"])
+    assert "may fall" in csfmini.source("ratcheting_torque")["remark"][0]
+    assert "figure" in csfmini.source("no_load_running_torque_compensation")["unit"][0]
+    assert '"Nc"' in csfmini.source("starting_torque")["unit"][0]
