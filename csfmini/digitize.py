@@ -17,6 +17,7 @@ format of ``data/curves``.
 
 from __future__ import annotations
 
+import datetime
 import hashlib
 import json
 from dataclasses import dataclass, field
@@ -31,8 +32,12 @@ from ._validate import as_array, choice
 from .errors import InvalidInputError
 
 __all__ = [
-    "DigitizeError", "ImageError", "CalibrationError", "ColorNotFoundError", "AmbiguousCurveError",
+    "DigitizeError", "ImageError", "CalibrationError", "ColorNotFoundError", "AmbiguousCurveError", "RecordError",
+    "PdfError", "NoChartError", "MappingError", "TraceWarning",
+    "MAX_IMAGE_PIXELS", "IMAGE_FORMATS", "CURVE_COLUMNS",
     "load_image", "parse_color", "Calibration", "trace_color", "find_curves", "Digitization", "synthetic_figure",
+    "synthetic_functions", "coverage", "grid_lines", "remove_grid", "remove_text", "line_width", "trace_curve",
+    "trace_curves", "pdf_figures", "render_pdf_page",
 ]
 
 SCALES = ("linear", "log")
@@ -58,9 +63,36 @@ class AmbiguousCurveError(DigitizeError):
     """Several curves of one colour: the call must say which (component, mask or box)."""
 
 
+class RecordError(DigitizeError):
+    """A digitization record (JSON, WebPlotDigitizer project) that does not follow its schema."""
+
+
+class PdfError(DigitizeError):
+    """A PDF that cannot be read: not a PDF, encrypted, or a page out of range."""
+
+
+class NoChartError(DigitizeError):
+    """A PDF page, or a chart on it, without what the digitizer needs (charts, readable tick labels)."""
+
+
+class MappingError(DigitizeError):
+    """A mapping file (``csfmini digitize MAP.toml``) entry that cannot be used."""
+
+
 # -- images -------------------------------------------------------------------------------------------
+#: Largest image accepted [pixels]: 50 megapixels, about a 600 dpi scan of an A3 page. Larger images
+#: are refused before they are decoded (a 50 Mpx RGB float array already takes 600 MB).
+MAX_IMAGE_PIXELS = 50_000_000
+
+#: The image formats :func:`load_image` opens (Pillow's format whitelist).
+IMAGE_FORMATS = ("PNG", "JPEG")
+
+
 def load_image(path) -> np.ndarray:
     """Read a PNG or JPEG image as an (H, W, 3) float array of RGB in [0, 1].
+
+    Only PNG and JPEG are opened (Pillow's ``formats`` whitelist); an image of more than
+    :data:`MAX_IMAGE_PIXELS` pixels, or a decompression bomb, is refused before decoding.
 
     Parameters
     ----------
@@ -75,7 +107,7 @@ def load_image(path) -> np.ndarray:
     Raises
     ------
     ImageError
-        When the file is missing or is not a readable image.
+        When the file is missing, is not a PNG or JPEG, or is too large.
 
     Examples
     --------
@@ -85,43 +117,67 @@ def load_image(path) -> np.ndarray:
     >>> load_image(path).shape
     (600, 800, 3)
     """
+    import warnings
+
     from PIL import Image, UnidentifiedImageError
 
     p = Path(path)
+    if not p.is_file():
+        raise ImageError(f"image {str(p)!r} does not exist")
     try:
-        with Image.open(p) as im:
-            rgb = im.convert("RGB")
-            return np.asarray(rgb, dtype=np.float32) / 255.0
-    except FileNotFoundError:
-        raise ImageError(f"image {str(p)!r} does not exist") from None
-    except (UnidentifiedImageError, OSError) as exc:
-        raise ImageError(f"image {str(p)!r} cannot be read as PNG or JPEG: {exc}") from None
+        with warnings.catch_warnings():
+            warnings.simplefilter("error", Image.DecompressionBombWarning)
+            with Image.open(p, formats=list(IMAGE_FORMATS)) as im:
+                w, h = im.size
+                if w * h > MAX_IMAGE_PIXELS:
+                    raise ImageError(f"image {str(p)!r} has {w} x {h} = {w * h} pixels; at most MAX_IMAGE_PIXELS = "
+                                     f"{MAX_IMAGE_PIXELS} are read (scan at a lower dpi or crop the figure)")
+                rgb = im.convert("RGB")
+                return np.asarray(rgb, dtype=np.float32) / 255.0
+    except (Image.DecompressionBombError, Image.DecompressionBombWarning) as exc:
+        raise ImageError(f"image {str(p)!r} is refused as a decompression bomb: {exc}") from None
+    except (UnidentifiedImageError, OSError, ValueError, SyntaxError) as exc:
+        if isinstance(exc, ImageError):
+            raise
+        raise ImageError(f"image {str(p)!r} cannot be read as {' or '.join(IMAGE_FORMATS)}: {exc}") from None
 
 
 def parse_color(color) -> np.ndarray:
-    """An RGB colour in [0, 1] from ``"#1f77b4"``, ``(31, 119, 180)`` or ``(0.12, 0.47, 0.71)``.
+    """An RGB colour in [0, 1] from ``"#1f77b4"``, ``"black"``, ``"tab:blue"``, ``(31, 119, 180)`` or ``(0.12, 0.47, 0.71)``.
 
     Parameters
     ----------
     color : str or sequence of 3 numbers
-        A hex string, or RGB as 0-255 integers or 0-1 fractions.
+        A hex string, a colour name as matplotlib knows it (``matplotlib.colors``), or RGB as
+        0-255 integers or 0-1 fractions.
 
     Examples
     --------
     >>> parse_color("#ff8000").round(3).tolist()
     [1.0, 0.502, 0.0]
+    >>> parse_color("tab:blue").round(3).tolist()
+    [0.122, 0.467, 0.706]
     """
     if isinstance(color, str):
-        text = color.strip().lstrip("#")
-        if len(text) != 6:
-            raise DigitizeError(f"color {color!r} is not a hex colour such as '#1f77b4'")
+        text = color.strip()
+        hexdigits = text.lstrip("#")
+        if len(hexdigits) == 6 and all(ch in "0123456789abcdefABCDEF" for ch in hexdigits):
+            return np.array([int(hexdigits[i:i + 2], 16) for i in (0, 2, 4)], dtype=float) / 255.0
         try:
-            return np.array([int(text[i:i + 2], 16) for i in (0, 2, 4)], dtype=float) / 255.0
+            from matplotlib.colors import to_rgb
+        except ImportError:  # pragma: no cover - matplotlib is in the digitize extra
+            raise DigitizeError(f"color {color!r}: colour names need matplotlib (the digitize extra); give a hex colour such as '#1f77b4'") from None
+        try:
+            return np.array(to_rgb(text), dtype=float)
         except ValueError:
-            raise DigitizeError(f"color {color!r} is not a hex colour such as '#1f77b4'") from None
-    c = np.asarray(color, dtype=float).ravel()
-    if c.shape != (3,) or not np.isfinite(c).all() or (c < 0).any():
-        raise DigitizeError(f"color must be three values (RGB 0-1 or 0-255) or a hex string, got {color!r}")
+            raise DigitizeError(f"color {color!r} is not a hex colour such as '#1f77b4' nor a matplotlib colour name "
+                                "such as 'black' or 'tab:blue'") from None
+    try:
+        c = np.asarray(color, dtype=float).ravel()
+    except (TypeError, ValueError):
+        c = np.zeros(0)
+    if c.shape != (3,) or not np.isfinite(c).all() or (c < 0).any() or c.max() > 255:
+        raise DigitizeError(f"color must be three values (RGB 0-1 or 0-255), a hex string or a colour name, got {color!r}")
     return c / 255.0 if c.max() > 1.0 else c
 
 
@@ -257,13 +313,44 @@ class Calibration:
         return float(np.sqrt((r[:, 0] ** 2).mean())), float(np.sqrt((r[:, 1] ** 2).mean()))
 
     def to_dict(self) -> dict:
+        """The calibration as plain lists, for JSON."""
         return {"pixels": self.pixels.tolist(), "values": self.values.tolist(), "xscale": self.xscale,
                 "yscale": self.yscale, "kind": self.kind, "matrix": self.matrix.tolist()}
 
     @classmethod
-    def from_dict(cls, d: dict) -> "Calibration":
-        return cls(np.asarray(d["pixels"], float), np.asarray(d["values"], float), d["xscale"], d["yscale"],
-                   d["kind"], np.asarray(d["matrix"], float))
+    def from_dict(cls, d) -> "Calibration":
+        """A calibration from :meth:`to_dict`'s dict, checked: scale names, finite 3 x 3 matrix."""
+        if not isinstance(d, dict):
+            raise RecordError(f"calibration must be an object with pixels, values, xscale, yscale, kind, matrix; got {type(d).__name__}")
+        missing = [k for k in ("pixels", "values", "xscale", "yscale", "kind", "matrix") if k not in d]
+        if missing:
+            raise RecordError(f"calibration lacks {missing}")
+        for k, valid in (("xscale", SCALES), ("yscale", SCALES), ("kind", ("affine", "projective"))):
+            if d[k] not in valid:
+                raise RecordError(f"calibration {k} must be one of {', '.join(map(repr, valid))}, got {d[k]!r}")
+        m = _finite_array("calibration matrix", d["matrix"], (3, 3))
+        if abs(np.linalg.det(m)) < 1e-300:
+            raise RecordError("calibration matrix is singular")
+        px = _finite_array("calibration pixels", d["pixels"], (-1, 2))
+        vals = _finite_array("calibration values", d["values"], (-1, 2))
+        if len(px) != len(vals):
+            raise RecordError(f"calibration pixels and values need one row each per point, got {len(px)} and {len(vals)}")
+        return cls(px, vals, d["xscale"], d["yscale"], d["kind"], m)
+
+
+def _finite_array(what: str, value, shape) -> np.ndarray:
+    """A float array of the given shape (-1: any length), finite, or a RecordError naming it."""
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise RecordError(f"{what} must be numbers, got {str(value)[:60]!r}") from None
+    if shape[0] == -1 and arr.size == 0:
+        arr = arr.reshape(0, *shape[1:])
+    if arr.ndim != len(shape) or any(n != s for n, s in zip(arr.shape, shape) if s != -1):
+        raise RecordError(f"{what} must have shape {tuple('N' if s == -1 else s for s in shape)}, got {arr.shape}")
+    if not np.isfinite(arr).all():
+        raise RecordError(f"{what} must be finite, got {arr[~np.isfinite(arr)].ravel()[0]!r}")
+    return arr
 
 
 def _homography(px: np.ndarray, s: np.ndarray) -> np.ndarray:
@@ -460,23 +547,127 @@ def trace_color(image, color, calibration: Calibration, tolerance: float = 0.15,
 
 
 # -- the record ---------------------------------------------------------------------------------------
+RECORD_FORMAT = "csfmini-digitization/1"
+#: Deepest nesting of lists and objects accepted in a JSON record (the record itself needs 5).
+MAX_JSON_DEPTH = 16
+#: Largest JSON record read [bytes].
+MAX_JSON_BYTES = 50_000_000
+
+
 def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
+def _jsonable(obj):
+    """Plain JSON values: numpy scalars and arrays as numbers and lists, NaN and infinities as null."""
+    if isinstance(obj, dict):
+        return {str(k): _jsonable(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_jsonable(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return _jsonable(obj.tolist())
+    if isinstance(obj, (np.floating, float)):
+        v = float(obj)
+        return v if np.isfinite(v) else None
+    if isinstance(obj, np.integer):
+        return int(obj)
+    if isinstance(obj, (np.bool_,)):
+        return bool(obj)
+    if isinstance(obj, Path):
+        return str(obj)
+    if obj is None or isinstance(obj, (str, int, bool)):
+        return obj
+    return str(obj)
+
+
+def _dumps(obj) -> str:
+    return json.dumps(_jsonable(obj), indent=1, ensure_ascii=False, allow_nan=False)
+
+
+def _loads(text: str, what: str):
+    """JSON text, refusing the invalid tokens NaN and Infinity and nesting deeper than MAX_JSON_DEPTH."""
+    def constant(token):
+        raise RecordError(f"{what}: {token} is not valid JSON (write null for a missing number)")
+
+    if len(text) > MAX_JSON_BYTES:
+        raise RecordError(f"{what} is {len(text)} bytes; at most MAX_JSON_BYTES = {MAX_JSON_BYTES} are read")
+    depth = level = 0
+    in_string = escape = False
+    for ch in text:  # nesting depth before parsing: json's recursion must not be what stops a hostile file
+        if in_string:
+            if escape:
+                escape = False
+            elif ch == "\\":
+                escape = True
+            elif ch == '"':
+                in_string = False
+        elif ch == '"':
+            in_string = True
+        elif ch in "[{":
+            level += 1
+            depth = max(depth, level)
+            if depth > MAX_JSON_DEPTH:
+                raise RecordError(f"{what} nests deeper than MAX_JSON_DEPTH = {MAX_JSON_DEPTH} levels")
+        elif ch in "]}":
+            level -= 1
+    try:
+        return json.loads(text, parse_constant=constant)
+    except json.JSONDecodeError as exc:
+        raise RecordError(f"{what} is not valid JSON: {exc}") from None
+
+
+def _read_text(path_or_text, what: str) -> str:
+    if isinstance(path_or_text, (str, Path)) and not str(path_or_text).lstrip().startswith(("{", "[")):
+        p = Path(path_or_text)
+        if not p.is_file():
+            raise RecordError(f"{what} {str(p)!r} does not exist")
+        if p.stat().st_size > MAX_JSON_BYTES:
+            raise RecordError(f"{what} {str(p)!r} is {p.stat().st_size} bytes; at most MAX_JSON_BYTES = {MAX_JSON_BYTES} are read")
+        return p.read_text(encoding="utf-8")
+    if isinstance(path_or_text, str):
+        return path_or_text
+    raise RecordError(f"{what} must be a path or JSON text, got {type(path_or_text).__name__}")
+
+
+def _check_dataset(name, ds) -> dict:
+    if not isinstance(ds, dict) or not {"pixels", "values"} <= set(ds):
+        raise RecordError(f"dataset {name!r} must be an object with pixels, values and settings")
+    px = _finite_array(f"dataset {name!r} pixels", ds["pixels"], (-1, 2))
+    vals = _finite_array(f"dataset {name!r} values", ds["values"], (-1, 2))
+    if len(px) != len(vals):
+        raise RecordError(f"dataset {name!r}: pixels and values need one row each per point, got {len(px)} and {len(vals)}")
+    settings = ds.get("settings", {})
+    if not isinstance(settings, dict):
+        raise RecordError(f"dataset {name!r} settings must be an object, got {type(settings).__name__}")
+    return {"pixels": px.tolist(), "values": vals.tolist(), "settings": settings}
+
+
+#: The columns of each curve file of ``data/curves``: x, y, uncertainty, and the parameters
+#: that identify a curve (the same as the shipped files' headers).
+CURVE_COLUMNS = {
+    "efficiency": dict(x="ambient_temperature_C", y="efficiency_percent", uncertainty="uncertainty_percent",
+                       parameters=("size", "ratio", "input_speed_rpm")),
+    "no_load_running_torque": dict(x="ambient_temperature_C", y="no_load_running_torque_Ncm", uncertainty="uncertainty_Ncm",
+                                   parameters=("size", "input_speed_rpm")),
+    "efficiency_compensation": dict(x="torque_ratio", y="compensation_coefficient", uncertainty="uncertainty", parameters=()),
+    "input_shaft_load_1U": dict(x="axial_load_N", y="radial_load_N", uncertainty="uncertainty_N", parameters=("size",)),
+}
+
+
 @dataclass
 class Digitization:
-    """A digitized figure: the image, its calibration, the settings and every dataset.
+    """A digitized figure: the image (or PDF), its calibration, the settings and every dataset.
 
     Attributes
     ----------
     image : str
-        Image file name.
+        Image (or PDF) file name.
     sha256 : str
-        SHA-256 of the image file (proves which image the numbers came from).
+        SHA-256 of that file (proves which file the numbers came from).
     calibration : Calibration
     datasets : dict
-        name -> {"pixels": (N, 2) list, "values": (N, 2) list, "settings": dict}.
+        name -> {"pixels": (N, 2) list, "values": (N, 2) list, "settings": dict}; the settings
+        say which method gave the dataset (``method``: colour, seed trace, PDF path, clicked).
     figure : dict
         What the figure is: catalog figure, page, axis names and units, conditions.
     """
@@ -491,39 +682,60 @@ class Digitization:
     def start(cls, image_path, calibration: Calibration, **figure) -> "Digitization":
         """A new record for an image file (its SHA-256 is taken now)."""
         p = Path(image_path)
-        if not p.exists():
+        if not p.is_file():
             raise ImageError(f"image {str(p)!r} does not exist")
         return cls(p.name, _sha256(p), calibration, {}, dict(figure))
 
-    def add(self, name: str, values, pixels=None, **settings) -> None:
-        """Add a dataset (from :func:`trace_color` or points clicked by hand)."""
+    def add(self, name: str, values, pixels=None, *, replace: bool = False, **settings) -> None:
+        """Add a dataset (from :func:`trace_curve`, :func:`trace_color` or points clicked by hand).
+
+        A dataset of the same name is an error unless ``replace=True``.
+        """
+        name = str(name)
+        if name in self.datasets and not replace:
+            raise DigitizeError(f"a dataset named {name!r} exists already; pass replace=True to replace it, or choose "
+                                f"another name (datasets: {', '.join(self.datasets)})")
         v = as_array("values", values, "1").reshape(-1, 2)
         px = self.calibration.to_pixels(v) if pixels is None else as_array("pixels", pixels, "1").reshape(-1, 2)
-        self.datasets[str(name)] = {"pixels": px.tolist(), "values": v.tolist(), "settings": dict(settings)}
+        if len(px) != len(v):
+            raise DigitizeError(f"values and pixels need one row each per point, got {len(v)} and {len(px)}")
+        self.datasets[name] = {"pixels": px.tolist(), "values": v.tolist(), "settings": _jsonable(dict(settings))}
 
     def values(self, name: str) -> np.ndarray:
         """(N, 2) data values of a dataset."""
         if name not in self.datasets:
             raise DigitizeError(f"no dataset {name!r}; datasets: {', '.join(self.datasets) or 'none'}")
-        return np.asarray(self.datasets[name]["values"], dtype=float)
+        return np.asarray(self.datasets[name]["values"], dtype=float).reshape(-1, 2)
 
     def to_json(self, path=None) -> str:
-        """Save as JSON (returns the text; writes it when ``path`` is given)."""
-        text = json.dumps({"format": "csfmini-digitization/1", "image": self.image, "sha256": self.sha256,
-                           "calibration": self.calibration.to_dict(), "figure": self.figure,
-                           "datasets": self.datasets}, indent=1, ensure_ascii=False)
+        """Save as JSON (returns the text; writes it when ``path`` is given). NaN is written as null."""
+        text = _dumps({"format": RECORD_FORMAT, "image": self.image, "sha256": self.sha256,
+                       "calibration": self.calibration.to_dict(), "figure": self.figure, "datasets": self.datasets})
         if path is not None:
             Path(path).write_text(text + "\n", encoding="utf-8")
         return text
 
     @classmethod
     def from_json(cls, path_or_text) -> "Digitization":
-        """Load a record saved by :meth:`to_json` (a path or the JSON text)."""
-        text = Path(path_or_text).read_text(encoding="utf-8") if not str(path_or_text).lstrip().startswith("{") else str(path_or_text)
-        d = json.loads(text)
-        if d.get("format") != "csfmini-digitization/1":
-            raise DigitizeError(f"not a csfmini digitization record (format {d.get('format')!r}); for WebPlotDigitizer use from_wpd")
-        return cls(d["image"], d["sha256"], Calibration.from_dict(d["calibration"]), d["datasets"], d.get("figure", {}))
+        """Load a record saved by :meth:`to_json` (a path or the JSON text), checking its schema."""
+        d = _loads(_read_text(path_or_text, "digitization record"), "digitization record")
+        if not isinstance(d, dict):
+            raise RecordError(f"a digitization record is a JSON object, got {type(d).__name__}")
+        if d.get("format") != RECORD_FORMAT:
+            raise RecordError(f"not a csfmini digitization record (format {d.get('format')!r}, expected {RECORD_FORMAT!r}); "
+                              "for WebPlotDigitizer use from_wpd")
+        for k in ("image", "sha256"):
+            if not isinstance(d.get(k, None), str):
+                raise RecordError(f"record {k} must be a string, got {d.get(k)!r}")
+        sha = d["sha256"]
+        if sha and (len(sha) != 64 or any(ch not in "0123456789abcdef" for ch in sha)):
+            raise RecordError(f"record sha256 must be 64 lowercase hex digits or empty, got {sha[:70]!r}")
+        figure = d.get("figure", {})
+        datasets = d.get("datasets", {})
+        if not isinstance(figure, dict) or not isinstance(datasets, dict):
+            raise RecordError("record figure and datasets must be JSON objects")
+        return cls(d["image"], sha, Calibration.from_dict(d.get("calibration")),
+                   {str(k): _check_dataset(k, v) for k, v in datasets.items()}, figure)
 
     @classmethod
     def from_wpd(cls, project, image_path=None, axes: str | None = None) -> "Digitization":
@@ -538,35 +750,78 @@ class Digitization:
         axes : str, optional
             Which XY axes of the project, by name (default: the first XY axes).
         """
-        d = json.loads(Path(project).read_text(encoding="utf-8")) if not isinstance(project, dict) else project
-        xy = [a for a in d.get("axesColl", []) if a.get("type") == "XYAxes"]
+        d = project if isinstance(project, dict) else _loads(_read_text(project, "WebPlotDigitizer project"), "WebPlotDigitizer project")
+        if not isinstance(d, dict) or not isinstance(d.get("axesColl", []), list) or not isinstance(d.get("datasetColl", []), list):
+            raise RecordError("a WebPlotDigitizer project is a JSON object with lists axesColl and datasetColl")
+        xy = [a for a in d.get("axesColl", []) if isinstance(a, dict) and a.get("type") == "XYAxes"]
         if axes is not None:
             xy = [a for a in xy if a.get("name") == axes]
         if not xy:
-            raise DigitizeError(f"no XY axes{' named ' + repr(axes) if axes else ''} in the WebPlotDigitizer project")
+            raise RecordError(f"no XY axes{' named ' + repr(axes) if axes else ''} in the WebPlotDigitizer project")
         ax = xy[0]
-        pts = ax["calibrationPoints"]
-        if len(pts) != 4:
-            raise CalibrationError(f"WebPlotDigitizer XY axes need 4 calibration points, got {len(pts)}")
-        f = lambda v: float(v)
+        pts = ax.get("calibrationPoints")
+        if not isinstance(pts, list) or len(pts) != 4 or not all(isinstance(q, dict) for q in pts):
+            raise CalibrationError(f"WebPlotDigitizer XY axes need 4 calibration points, got {len(pts) if isinstance(pts, list) else pts!r}")
+
+        def num(q, key):
+            try:
+                v = float(q[key])
+            except (KeyError, TypeError, ValueError):
+                raise RecordError(f"WebPlotDigitizer calibration point {q!r}: {key} must be a number") from None
+            if not np.isfinite(v):
+                raise RecordError(f"WebPlotDigitizer calibration point: {key} must be finite, got {q[key]!r}")
+            return v
+
         cal = Calibration.from_axis_points(
-            [[pts[0]["px"], pts[0]["py"]], [pts[1]["px"], pts[1]["py"]]], [f(pts[0]["dx"]), f(pts[1]["dx"])],
-            [[pts[2]["px"], pts[2]["py"]], [pts[3]["px"], pts[3]["py"]]], [f(pts[2]["dy"]), f(pts[3]["dy"])],
+            [[num(pts[0], "px"), num(pts[0], "py")], [num(pts[1], "px"), num(pts[1], "py")]], [num(pts[0], "dx"), num(pts[1], "dx")],
+            [[num(pts[2], "px"), num(pts[2], "py")], [num(pts[3], "px"), num(pts[3], "py")]], [num(pts[2], "dy"), num(pts[3], "dy")],
             xscale="log" if ax.get("isLogX") else "linear", yscale="log" if ax.get("isLogY") else "linear")
         if image_path is not None:
             p = Path(image_path)
+            if not p.is_file():
+                raise ImageError(f"image {str(p)!r} does not exist")
             rec = cls(p.name, _sha256(p), cal, {}, {"imported_from": "WebPlotDigitizer"})
         else:
             rec = cls("", "", cal, {}, {"imported_from": "WebPlotDigitizer"})
-        for ds in d.get("datasetColl", []):
-            if ds.get("axesName", ax.get("name")) != ax.get("name"):
+        for k, ds in enumerate(d.get("datasetColl", [])):
+            if not isinstance(ds, dict) or ds.get("axesName", ax.get("name")) != ax.get("name"):
                 continue
-            px = np.array([[p["x"], p["y"]] for p in ds.get("data", [])], dtype=float).reshape(-1, 2)
-            rec.add(ds.get("name", f"dataset {len(rec.datasets) + 1}"), cal.to_data(px) if len(px) else np.zeros((0, 2)),
-                    pixels=px, source="WebPlotDigitizer")
+            data = ds.get("data", [])
+            if not isinstance(data, list) or not all(isinstance(q, dict) for q in data):
+                raise RecordError(f"WebPlotDigitizer dataset {k}: data must be a list of points with x and y")
+            px = _finite_array(f"WebPlotDigitizer dataset {ds.get('name', k)!r} points",
+                               [[q.get("x"), q.get("y")] for q in data], (-1, 2))
+            name = str(ds.get("name", f"dataset {len(rec.datasets) + 1}"))
+            if name in rec.datasets:
+                raise RecordError(f"the WebPlotDigitizer project has two datasets named {name!r}; rename one")
+            rec.add(name, cal.to_data(px) if len(px) else np.zeros((0, 2)), pixels=px, method="WebPlotDigitizer")
         return rec
 
-    def to_frame(self, x: str, y: str, parameters: dict[str, dict[str, Any]], uncertainty: dict[str, float] | None = None) -> pd.DataFrame:
+    @classmethod
+    def from_pdf(cls, path, page: int = 1, figure: int = 0, *, dpi: float = 200.0, calibration: Calibration | None = None,
+                 bbox=None) -> "Digitization":
+        """A record straight from a chart drawn as vector paths in a PDF (see :mod:`csfmini.digitize_pdf`).
+
+        Parameters
+        ----------
+        path : path
+            The PDF.
+        page : int
+            Page number, from 1.
+        figure : int
+            Which chart on the page (see :func:`pdf_figures`), from 0.
+        dpi : float
+            Resolution of the rendering the recorded pixels refer to [dots per inch].
+        calibration : Calibration, optional
+            Overrides the calibration read from the tick labels (pixels at ``dpi``).
+        bbox : (x0, top, x1, bottom), optional
+            The chart's plot frame on the page [pt], instead of ``figure``.
+        """
+        from .digitize_pdf import digitization_from_pdf
+
+        return digitization_from_pdf(cls, path, page, figure, dpi=dpi, calibration=calibration, bbox=bbox)
+
+    def to_frame(self, x: str, y: str, parameters: dict[str, dict[str, Any]], uncertainty: dict | None = None) -> pd.DataFrame:
         """The datasets as a tidy table in the curve CSV format of ``data/curves``.
 
         Parameters
@@ -577,19 +832,31 @@ class Digitization:
             Dataset name -> the columns that identify its curve, e.g.
             ``{"1000 r/min": {"size": 8, "ratio": 100, "input_speed_rpm": 1000}}``.
         uncertainty : dict, optional
-            ``{"column": value}`` for the uncertainty column, e.g. ``{"uncertainty_percent": 0.3}``.
+            ``{"column": value}`` for the uncertainty column, e.g. ``{"uncertainty_percent": 0.3}``;
+            a value may be a callable taking the dataset's (N, 2) values and returning N values.
         """
-        rows = []
+        if not isinstance(parameters, dict) or not parameters:
+            raise DigitizeError(f"parameters must map dataset names to their columns; datasets: {', '.join(self.datasets) or 'none'}")
+        frames = []
         for name, cols in parameters.items():
-            for xv, yv in self.values(name):
-                rows.append({**cols, x: xv, y: yv, **(uncertainty or {}), "source": "digitized"})
-        return pd.DataFrame(rows)
+            v = self.values(name)
+            if not isinstance(cols, dict):
+                raise DigitizeError(f"parameters[{name!r}] must be a dict of columns, e.g. {{'size': 8}}, got {cols!r}")
+            part = {**{k: [c] * len(v) for k, c in cols.items()}, x: v[:, 0], y: v[:, 1]}
+            for k, u in (uncertainty or {}).items():
+                part[k] = np.asarray(u(v), float).reshape(len(v)) if callable(u) else [u] * len(v)
+            part["source"] = ["digitized"] * len(v)
+            frames.append(pd.DataFrame(part))
+        return pd.concat(frames, ignore_index=True)
 
     def to_csv(self, folder, curve: str, x: str, y: str, parameters: dict[str, dict[str, Any]],
-               uncertainty: dict[str, float] | None = None, columns: list[str] | None = None) -> Path:
+               uncertainty: dict | None = None, columns: list[str] | None = None, *, overwrite: bool = False,
+               digits: int = 6) -> Path:
         """Write the datasets as ``<folder>/<curve>.csv`` and merge their provenance into ``provenance.json``.
 
-        A folder written this way is what ``CSFMINI_DATA`` (or ``data_dir=``) points at.
+        A folder written this way is what ``CSFMINI_DATA`` (or ``data_dir=``) points at. Everything
+        is checked before anything is written: an existing curve file is kept unless
+        ``overwrite=True``, and an unreadable ``provenance.json`` stops the export.
 
         Parameters
         ----------
@@ -601,69 +868,127 @@ class Digitization:
             As in :meth:`to_frame`.
         columns : list of str, optional
             Column order (default: that of the shipped file of the same name).
+        overwrite : bool
+            Replace an existing ``<curve>.csv`` (and its provenance entry).
+        digits : int
+            Significant digits written.
         """
         from .curves import CURVE_NAMES, curve_data
 
         choice("curve", curve, CURVE_NAMES)
         folder = Path(folder)
-        folder.mkdir(parents=True, exist_ok=True)
+        if folder.exists() and not folder.is_dir():
+            raise DigitizeError(f"folder {str(folder)!r} is a file, not a folder")
         frame = self.to_frame(x, y, parameters, uncertainty)
         order = columns or [c for c in curve_data(curve, data_dir=folder / "__default__").columns]
         missing = [c for c in order if c not in frame.columns]
         if missing:
             raise DigitizeError(f"{curve}.csv needs the column(s) {missing}; give them in parameters or uncertainty")
         path = folder / f"{curve}.csv"
-        frame[order].to_csv(path, index=False)
+        if path.exists() and not overwrite:
+            raise DigitizeError(f"{str(path)!r} exists; pass overwrite=True to replace it")
         prov_path = folder / "provenance.json"
-        prov = json.loads(prov_path.read_text(encoding="utf-8")) if prov_path.exists() else {}
-        prov[curve] = self.provenance()
-        prov_path.write_text(json.dumps(prov, indent=1, default=str) + "\n", encoding="utf-8")
+        prov = {}
+        if prov_path.exists():
+            prov = _loads(prov_path.read_text(encoding="utf-8"), f"{prov_path}")
+            if not isinstance(prov, dict):
+                raise RecordError(f"{str(prov_path)!r} must hold a JSON object (curve name -> provenance); fix or remove it")
+        entry = self.provenance()
+        entry.update(file=path.name, x=x, y=y, points=int(len(frame)), date=datetime.date.today().isoformat())
+        if uncertainty:
+            entry.setdefault("uncertainty", {k: ("per point" if callable(u) else u) for k, u in uncertainty.items()})
+        prov[curve] = entry
+        prov_text = _dumps(prov)  # fails here, before any file is written, if something cannot be JSON
+        body = frame[order].to_csv(index=False, float_format=f"%.{int(digits)}g", lineterminator="\n")
+        folder.mkdir(parents=True, exist_ok=True)
+        where = self.image or "a figure"
+        path.write_text(f"# curve: {curve}\n# source: digitized from {where} (sha256 {self.sha256[:16] or 'none'}...); "
+                        f"see provenance.json\n" + body, encoding="utf-8")
+        prov_path.write_text(prov_text + "\n", encoding="utf-8")
         return path
 
     def provenance(self) -> dict:
-        """The provenance entry of the exported curve: image and SHA-256, calibration, settings."""
-        return dict(self.figure, source="digitized", image=self.image, image_sha256=self.sha256,
-                    calibration=self.calibration.to_dict(),
+        """The provenance entry of the exported curve: file and SHA-256, calibration and its
+        residuals, and each dataset's method and settings."""
+        methods = sorted({str(v["settings"].get("method", "unknown")) for v in self.datasets.values()})
+        return dict(self.figure, source="digitized", method=", ".join(methods) or "none", image=self.image,
+                    image_sha256=self.sha256, calibration=self.calibration.to_dict(),
                     rms_residual_scaled=list(self.calibration.rms_residual),
                     datasets={k: v["settings"] for k, v in self.datasets.items()})
 
 
 # -- a synthetic catalog-like figure (for tests, benchmarks and the digitizing notebook) --------------
 SYNTHETIC_COLORS = ("#1f77b4", "#d62728", "#2ca02c", "#ff7f0e")
+SYNTHETIC_SPEEDS = (500, 1000, 2000, 3500)
 
 
-def _synthetic_functions(kind: str):
-    if kind == "efficiency":  # efficiency-like curves over ambient temperature, linear axes
-        return [lambda x, k=k: 52.0 + 8.0 * k + 14.0 * (1.0 - np.exp(-(x + 10.0) / 22.0)) + 0.05 * k * x for k in range(4)]
-    return [lambda x, k=k: 10.0 ** (1.4 - 0.45 * k - 0.018 * x) for k in range(4)]  # no-load-torque-like, log y
+def synthetic_functions(kind: str = "efficiency") -> list:
+    """The known curves y(x) that :func:`synthetic_figure` draws (SYNTHETIC, not catalog data).
+
+    ``"efficiency"`` [%] over ambient temperature [°C], one curve per input speed 500, 1000,
+    2000, 3500 r/min, falling with speed and rising with temperature as the catalog's do
+    (1000 r/min gives 77 % at 20 °C, the catalog's CSF-8-100 example); ``"no_load"`` [N·cm],
+    rising with speed and falling with temperature (log axis); ``"crossing"``: two straight
+    lines crossing at (15 °C, 70 %).
+
+    Parameters
+    ----------
+    kind : {"efficiency", "no_load", "crossing"}
+        Which family.
+
+    Examples
+    --------
+    >>> [round(float(f(20.0)), 1) for f in synthetic_functions("efficiency")]
+    [84.6, 77.1, 69.6, 62.1]
+    """
+    choice("kind", kind, ("efficiency", "no_load", "crossing"))
+    if kind == "efficiency":
+        return [lambda x, k=k: 72.0 - 7.5 * k + 18.0 * (1.0 - np.exp(-(np.asarray(x, float) + 10.0) / 25.0)) for k in range(4)]
+    if kind == "no_load":
+        return [lambda x, k=k: 10.0 ** (0.2 + 0.35 * k - 0.016 * np.asarray(x, float)) for k in range(4)]
+    return [lambda x: 50.0 + 0.8 * (np.asarray(x, float) + 10.0), lambda x: 90.0 - 0.8 * (np.asarray(x, float) + 10.0)]
 
 
-def synthetic_figure(path=None, *, kind: str = "efficiency", rotation: float = 0.0, jpeg_quality: int | None = None,
-                     size: tuple[int, int] = (2000, 1500)) -> dict:
+def synthetic_figure(path=None, *, kind: str = "efficiency", style: str = "color", rotation: float = 0.0,
+                     blur: float = 0.0, jpeg_quality: int | None = None, size: tuple[int, int] = (2000, 1500),
+                     dashed: tuple = (), labels: bool = True, label_gap: float = 0.02) -> dict:
     """Render a SYNTHETIC catalog-like figure from known functions, for testing the digitizer.
 
-    Four coloured curves, a grey grid, black labels and title; optionally rotated (degrees,
-    counter-clockwise, as a skewed scan) and saved as JPEG. Not a catalog figure.
+    ``style="color"``: coloured curves on a grey grid; ``style="catalog"``: as engineering
+    catalogs draw them, every curve black on a black grid, black labels beside the curves and
+    black tick labels. Optionally rotated (a skewed scan), blurred and saved as JPEG. Not a
+    catalog figure.
 
     Parameters
     ----------
     path : path, optional
         Where to save it (PNG, or JPEG when ``jpeg_quality`` is given); otherwise only returned.
-    kind : {"efficiency", "no_load"}
-        Linear axes (-10 to 40 °C, 40 to 100 %) or a log y axis (0.1 to 100 N·cm).
+    kind : {"efficiency", "no_load", "crossing"}
+        Linear axes (-10 to 40 °C, 40 to 100 %), a log y axis (0.1 to 100 N·cm), or two
+        crossing lines (see :func:`synthetic_functions`).
+    style : {"color", "catalog"}
+        Coloured curves, or black curves on a black grid.
     rotation : float
-        Rotation of the page [degrees].
+        Rotation of the page [degrees], counter-clockwise.
+    blur : float
+        Gaussian blur radius [px] (a scan's softness), 0 for none.
     jpeg_quality : int, optional
         JPEG quality (1-95) to add compression artefacts.
     size : (int, int)
         Image width and height [px].
+    dashed : tuple of int
+        Indices of the curves drawn dashed.
+    labels : bool
+        Write "500 r/min" ... beside the curves.
+    label_gap : float
+        Gap between a curve and its label [fraction of the y span]; 0 makes them touch.
 
     Returns
     -------
     dict
         ``image`` (H, W, 3) array, ``functions`` (callables y(x)), ``colors``, ``xscale``,
         ``yscale``, ``xlim``, ``ylim``, ``corners`` (pixel positions of the four plot corners
-        and their values: reference points), ``path``.
+        and their values: reference points), ``path``, ``line_width_px``.
 
     Examples
     --------
@@ -674,9 +999,10 @@ def synthetic_figure(path=None, *, kind: str = "efficiency", rotation: float = 0
     import io
 
     from matplotlib.figure import Figure  # no pyplot: the global backend is left alone
-    from PIL import Image
+    from PIL import Image, ImageFilter
 
-    choice("kind", kind, ("efficiency", "no_load"))
+    choice("kind", kind, ("efficiency", "no_load", "crossing"))
+    choice("style", style, ("color", "catalog"))
     W, H = size
     dpi = 200
     fig = Figure(figsize=(W / dpi, H / dpi), dpi=dpi)
@@ -688,15 +1014,27 @@ def synthetic_figure(path=None, *, kind: str = "efficiency", rotation: float = 0
         ax.set_yscale("log")
     ax.set_xlim(*xlim)
     ax.set_ylim(*ylim)
-    ax.grid(True, which="both", color="#bbbbbb", linewidth=0.8)
+    catalog = style == "catalog"
+    ax.grid(True, which="both", color="black" if catalog else "#bbbbbb", linewidth=0.8)
+    if catalog:
+        for spine in ax.spines.values():
+            spine.set_linewidth(1.2)
     ax.set_xlabel("Ambient temperature °C")
     ax.set_ylabel("No load running torque (N·cm)" if log else "Efficiency %")
     ax.set_title("SYNTHETIC demo figure (not a catalog figure)")
     x = np.linspace(*xlim, 600)
-    functions = _synthetic_functions(kind)
-    for f, color, label in zip(functions, SYNTHETIC_COLORS, ("500", "1000", "2000", "3500")):
-        ax.plot(x, f(x), color=color, linewidth=2.0)
-        ax.text(32.0, f(32.0) * (1.15 if log else 1.0) + (0 if log else 1.2), f"{label} r/min", color="black", fontsize=9)
+    functions = synthetic_functions(kind)
+    colors = ("#000000",) * len(functions) if catalog else SYNTHETIC_COLORS[:len(functions)]
+    lw = 1.6 if catalog else 2.0
+    names = [f"{s} r/min" for s in SYNTHETIC_SPEEDS] if kind != "crossing" else ["A", "B"]
+    for k, (f, color, label) in enumerate(zip(functions, colors, names)):
+        ax.plot(x, f(x), color=color, linewidth=lw, linestyle="--" if k in dashed else "-")
+        if labels and kind != "crossing":
+            xl = 31.0
+            if log:
+                ax.text(xl, f(xl) * 10 ** (label_gap * 3 + 0.004), label, color="black", fontsize=9, va="bottom")
+            else:
+                ax.text(xl, f(xl) + label_gap * 60 + 0.25, label, color="black", fontsize=9, va="bottom")
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
     buf.seek(0)
@@ -710,6 +1048,8 @@ def synthetic_figure(path=None, *, kind: str = "efficiency", rotation: float = 0
         t = np.radians(rotation)
         d = corner_pixels - c
         corner_pixels = c + np.column_stack([d[:, 0] * np.cos(t) + d[:, 1] * np.sin(t), -d[:, 0] * np.sin(t) + d[:, 1] * np.cos(t)])
+    if blur:
+        im = im.filter(ImageFilter.GaussianBlur(radius=float(blur)))
     if path is not None:
         path = Path(path)
         if jpeg_quality is not None:
@@ -724,6 +1064,13 @@ def synthetic_figure(path=None, *, kind: str = "efficiency", rotation: float = 0
         image = np.asarray(Image.open(out).convert("RGB"), dtype=np.float32) / 255.0
     else:
         image = np.asarray(im, dtype=np.float32) / 255.0
-    return {"image": image, "functions": functions, "colors": SYNTHETIC_COLORS, "xscale": "linear",
-            "yscale": "log" if log else "linear", "xlim": xlim, "ylim": ylim,
-            "corners": {"pixels": corner_pixels, "values": corner_values}, "path": None if path is None else str(path)}
+    return {"image": image, "functions": functions, "colors": colors, "xscale": "linear",
+            "yscale": "log" if log else "linear", "xlim": xlim, "ylim": ylim, "names": names,
+            "corners": {"pixels": corner_pixels, "values": corner_values}, "path": None if path is None else str(path),
+            "line_width_px": lw * dpi / 72.0}
+
+
+from .digitize_raster import (  # noqa: E402  (the seed tracer; numpy and scipy only)
+    TraceWarning, coverage, grid_lines, line_width, remove_grid, remove_text, trace_curve, trace_curves,
+)
+from .digitize_pdf import pdf_figures, render_pdf_page  # noqa: E402  (pdfplumber and pypdfium2 imported inside)
