@@ -19,7 +19,7 @@ from .errors import (
 )
 from .gear import MODELS, RATIOS, SIZES, Gear, InputBearing, OutputBearing, Stiffness, gear, gears
 from .life import average_load_torque, average_output_speed, momentary_torque_count, wave_generator_life
-from .stiffness import lost_motion, torque_for_angle, torsion_angle
+from .stiffness import lost_motion, natural_frequency, torque_for_angle, torsion_angle
 from .bearing import (
     FrettingWarning,
     average_bearing_load,
@@ -34,6 +34,7 @@ from .bearing import (
 from .kinematics import axial_force, circular_spline_teeth, differential_speed, flexspline_teeth, speed_ratio
 from .duty import DutyCycle, Momentary, Oscillation
 from .efficiency import compensated_efficiency, torque_ratio
+from .options import SelectionOptions
 from .selection import CHECKS, BatchSelection, CheckReport, DutyBatch, check, select, select_many
 
 __version__ = "0.1.0"
@@ -44,11 +45,11 @@ __all__ = [
     "ModelRequiredError", "OutOfRangeError",
     "MODELS", "RATIOS", "SIZES", "Gear", "InputBearing", "OutputBearing", "Stiffness", "gear", "gears",
     "average_load_torque", "average_output_speed", "momentary_torque_count", "wave_generator_life",
-    "lost_motion", "torque_for_angle", "torsion_angle",
+    "lost_motion", "natural_frequency", "torque_for_angle", "torsion_angle",
     "FrettingWarning", "average_bearing_load", "dynamic_equivalent_load", "load_coefficients",
     "max_moment_load", "oscillating_bearing_life", "output_bearing_life", "static_equivalent_load",
     "static_safety_factor",
     "axial_force", "circular_spline_teeth", "differential_speed", "flexspline_teeth", "speed_ratio",
     "DutyCycle", "Momentary", "Oscillation", "compensated_efficiency", "torque_ratio",
-    "CHECKS", "BatchSelection", "CheckReport", "DutyBatch", "check", "select", "select_many",
+    "SelectionOptions", "CHECKS", "BatchSelection", "CheckReport", "DutyBatch", "check", "select", "select_many",
 ]

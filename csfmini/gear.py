@@ -23,24 +23,25 @@ import numpy as np
 import pandas as pd
 
 from . import units
-from .catalog import table
+from ._validate import as_array
+from .catalog import source, table
+from .checks import CheckReport, check as _check
+from .curves import Curve, curve_data
 from .errors import CatalogError, CurveUnavailableError, InvalidCodeError, ModelRequiredError
+from .options import SelectionOptions
+from .stiffness import _natural_frequency, lost_motion, torsion_angle
+from .variants import FAMILY as _FAMILY
+from .variants import MODELS, RATIOS, SIZES, check_variant, variant_table
 
 __all__ = [
     "SIZES", "RATIOS", "MODELS", "Gear", "Stiffness", "OutputBearing", "InputBearing",
     "gear", "gears",
 ]
 
-SIZES: tuple[int, ...] = (5, 8, 11, 14)
-RATIOS: dict[int, tuple[int, ...]] = {5: (30, 50, 100), 8: (30, 50, 100), 11: (30, 50, 100),
-                                      14: (30, 50, 80, 100)}
-MODELS: tuple[str, ...] = ("1U", "2XH-F", "2XH-J")
-_FAMILY = {"1U": "1U", "2XH": "2XH", "2XH-F": "2XH", "2XH-J": "2XH"}
-
 
 @dataclass(frozen=True)
 class Stiffness:
-    """Three-segment torsional stiffness (Tables 14-16), SI.
+    """Three-segment torsional stiffness (Tables 14-16), SI; the catalog's typical values.
 
     Attributes
     ----------
@@ -77,7 +78,7 @@ class OutputBearing:
     static_rating: float  #: basic static rated load C0 [N]
     allowable_moment: float  #: Mc [N·m]
     moment_stiffness: float  #: Km [N·m/rad]
-    allowable_radial_load: float  #: at the middle of the output shaft (1U, 2XH-J) [N]
+    allowable_radial_load: float | None  #: at the middle of the output shaft [N]; None for the 2XH-F (no shaft)
     allowable_axial_load: float  #: [N]
 
 
@@ -94,30 +95,9 @@ def _valid(values: Iterable) -> str:
     return ", ".join(str(v) for v in values)
 
 
-def _check_variant(size, ratio, model, code: str | None = None) -> None:
-    where = f"{code!r}: " if code else ""
-    if size not in SIZES:
-        raise InvalidCodeError(f"{where}size {size!r} is not in the catalog; valid sizes: {_valid(SIZES)}")
-    if ratio not in RATIOS[size]:
-        raise InvalidCodeError(
-            f"{where}gear ratio {ratio!r} is not made in size {size}; "
-            f"valid ratios for size {size}: {_valid(RATIOS[size])}"
-        )
-    if model is not None and model not in _FAMILY:
-        raise InvalidCodeError(
-            f"{where}model {model!r} is not a CSF-mini model; valid models: {_valid(MODELS)} "
-            "(or 2XH when the output, F or J, is left open)"
-        )
-
-
 @functools.cache
 def _indexed(name: str, *keys: str) -> pd.DataFrame:
     return table(name).set_index(list(keys)).sort_index()
-
-
-def _class_key(values: Iterable[int], ratio: int) -> int:
-    """The largest table ratio <= ratio: the rows "50+" or "80 and up" serve higher ratios."""
-    return max(v for v in values if v <= ratio)
 
 
 @dataclass(frozen=True, repr=False)
@@ -149,7 +129,7 @@ class Gear:
     special: bool = False
 
     def __post_init__(self):
-        _check_variant(self.size, self.ratio, self.model)
+        check_variant(self.size, self.ratio, self.model)
 
     # -- identity -------------------------------------------------------------------------
     @property
@@ -179,60 +159,76 @@ class Gear:
             )
         return self.model
 
-    # -- Table 2 ----------------------------------------------------------------------------
     @functools.cached_property
-    def _rating(self) -> pd.Series:
-        return _indexed("rating", "size", "ratio").loc[(self.size, self.ratio)]
+    def _row(self) -> pd.Series:
+        """This variant's row of :func:`~csfmini.variants.variant_table`; a partial code reads the
+        row of a model that shares the value (only model-independent values are read from it,
+        or family-level ones for ``2XH``)."""
+        model = {None: "1U", "2XH": "2XH-F"}.get(self.model, self.model)
+        return variant_table().loc[f"CSF-{self.size}-{self.ratio}-{model}"]
 
+    def _value(self, name: str) -> float:
+        return float(self._row[name])
+
+    # -- Table 2 ----------------------------------------------------------------------------
     @property
     def rated_torque(self) -> float:
         """Rated torque Tr at 2000 r/min input [N·m] (Table 2)."""
-        return float(self._rating["rated_torque_Nm"])
+        return self._value("rated_torque")
 
     @property
     def repeated_peak_torque(self) -> float:
         """Limit for repeated peak torque (start and stop) [N·m] (Table 2)."""
-        return float(self._rating["repeated_peak_torque_Nm"])
+        return self._value("repeated_peak_torque")
 
     @property
     def average_torque_limit(self) -> float:
         """Limit for the average load torque [N·m] (Table 2)."""
-        return float(self._rating["average_torque_limit_Nm"])
+        return self._value("average_torque_limit")
 
     @property
     def momentary_torque_limit(self) -> float:
-        """Limit for momentary peak torque (collision, emergency stop) [N·m] (Table 2)."""
-        return float(self._rating["momentary_torque_limit_Nm"])
+        """Limit for momentary peak torque (collision, emergency stop) [N·m] (Table 2).
+
+        Momentary peaks must never occur in the normal operating cycle (catalog p. 07); their
+        allowable number is equation 8.
+        """
+        return self._value("momentary_torque_limit")
 
     @property
     def max_input_speed(self) -> float:
         """Maximum input speed [r/min] (Table 2)."""
-        return float(self._rating["max_input_speed_rpm"])
+        return self._value("max_input_speed")
 
     @property
     def average_input_speed_limit(self) -> float:
         """Limit for the average input speed [r/min] (Table 2)."""
-        return float(self._rating["average_input_speed_limit_rpm"])
+        return self._value("average_input_speed_limit")
 
     @property
     def moment_of_inertia(self) -> float:
         """Moment of inertia reflected to the wave generator [kg·m²] (Table 2, 1U or 2XH column)."""
-        family = _FAMILY[self._need("the moment of inertia")]
-        return units.from_kgcm2(float(self._rating[f"moment_of_inertia_{family}_kgcm2"]))
+        self._need("the moment of inertia")
+        return self._value("moment_of_inertia")
 
     # -- strength -----------------------------------------------------------------------------
     @property
     def ratcheting_torque(self) -> float:
-        """Ratcheting torque [N·m] (Table 3)."""
-        return float(_indexed("ratcheting_torque", "size", "ratio").loc[(self.size, self.ratio), "ratcheting_torque_Nm"])
+        """Ratcheting torque [N·m] (Table 3); once ratcheting has occurred it may fall (p. 08)."""
+        return self._value("ratcheting_torque")
 
     @property
     def buckling_torque(self) -> float:
         """Buckling torque, all ratios [N·m] (catalog p. 08)."""
-        return float(_indexed("buckling_torque", "size").loc[self.size, "buckling_torque_Nm"])
+        return self._value("buckling_torque")
 
     def rated_life(self, life_basis: str = "L10") -> float:
         """Rated life Ln of the wave generator [h] (catalog p. 08): L10 7,000 h or L50 35,000 h.
+
+        Parameters
+        ----------
+        life_basis : {"L10", "L50"}
+            The basis of the rated life.
 
         Examples
         --------
@@ -252,80 +248,88 @@ class Gear:
 
     @property
     def stiffness(self) -> Stiffness:
-        """Three-segment torsional stiffness for this model and ratio (Tables 14-16)."""
-        model = self._need("the torsional stiffness", full=True)
-        row = _indexed("torsional_stiffness", "table", "size", "model").loc[(self.stiffness_table, self.size, model)]
-        return Stiffness(
-            T1=float(row["T1_Nm"]), T2=float(row["T2_Nm"]),
-            K1=float(row["K1_x1e4_Nm_per_rad"]) * 1e4,
-            K2=float(row["K2_x1e4_Nm_per_rad"]) * 1e4,
-            K3=float(row["K3_x1e4_Nm_per_rad"]) * 1e4,
-        )
+        """Three-segment torsional stiffness for this model and ratio (Tables 14-16); typical values."""
+        self._need("the torsional stiffness", full=True)
+        return Stiffness(**{k: self._value(k) for k in ("T1", "T2", "K1", "K2", "K3")})
 
     @property
     def hysteresis(self) -> float:
-        """Hysteresis loss, torque 0 to ± rated [rad] (Table 17)."""
-        t = _indexed("hysteresis", "ratio_min", "size")
-        key = _class_key(t.index.get_level_values(0), self.ratio)
-        return float(t.loc[(key, self.size), "hysteresis_x1e-4_rad"]) * 1e-4
+        """Hysteresis loss, torque 0 to ± rated [rad] (Table 17); a typical value."""
+        return self._value("hysteresis")
 
     @property
     def backlash(self) -> float:
-        """Maximum backlash from the Oldham coupling [rad] (Table 18; sizes 8, 11, 14 only)."""
-        t = _indexed("backlash", "ratio", "size")
-        if (self.ratio, self.size) not in t.index:
+        """Maximum backlash from the Oldham coupling [rad] (Table 18, maximum values; sizes 8, 11, 14 only)."""
+        value = self._value("backlash")
+        if np.isnan(value):
             raise CatalogError(
                 f"{self.code}: Table 18 gives no backlash for size {self.size}; it covers sizes 8, 11, 14"
             )
-        return float(t.loc[(self.ratio, self.size), "backlash_x1e-5_rad"]) * 1e-5
+        return value
 
     @property
     def positioning_accuracy(self) -> float:
         """Positioning accuracy over one output revolution [rad] (catalog p. 19, equation 18)."""
-        t = _indexed("positioning_accuracy", "ratio_min", "size")
-        key = _class_key(t.index.get_level_values(0), self.ratio)
-        return units.from_arcmin(float(t.loc[(key, self.size), "positioning_accuracy_arcmin"]))
+        return self._value("positioning_accuracy")
 
     @property
     def starting_torque(self) -> float:
         """Starting torque at the input, maximum at 20 °C [N·m] (typical 1/2 to 1/3 of it)."""
-        t = _indexed("starting_torque", "size", "ratio")
-        return units.from_Ncm(float(t.loc[(self.size, self.ratio), "starting_torque_Ncm"]))
+        return self._value("starting_torque")
 
     @property
     def backdriving_torque(self) -> float:
-        """Backdriving torque at the output, maximum at 20 °C [N·m] (not a holding torque)."""
-        t = _indexed("backdriving_torque", "size", "ratio")
-        return float(t.loc[(self.size, self.ratio), "backdriving_torque_Nm"])
+        """Backdriving torque at the output, maximum at 20 °C [N·m].
+
+        Not a holding torque; it varies with the conditions: use it as a reference (catalog p. 19).
+        """
+        return self._value("backdriving_torque")
 
     @property
     def no_load_running_torque_compensation(self) -> float:
         """Value added to the ratio-100 no-load running torque curve [N·m] (0 for ratio 100)."""
-        if self.ratio == 100:
-            return 0.0
-        t = _indexed("no_load_running_torque_compensation", "size", "ratio")
-        return units.from_Ncm(float(t.loc[(self.size, self.ratio), "compensation_Ncm"]))
+        return self._value("no_load_running_torque_compensation")
 
     @property
     def axial_force_angle(self) -> float:
         """Angle θ of the wave generator axial force equation [rad]: 32° (1/30), 30° (1/50), 20° (1/80 and up)."""
-        t = _indexed("axial_force", "ratio_min")
-        return float(np.radians(t.loc[_class_key(t.index, self.ratio), "angle_deg"]))
+        return self._value("axial_force_angle")
+
+    def natural_frequency(self, load_inertia) -> float:
+        """Natural frequency of a load inertia on this gear's stiffness K1 [Hz]: √(K1/J)/(2π).
+
+        See :func:`csfmini.natural_frequency`; K1 is a typical value (Tables 14-16).
+
+        Parameters
+        ----------
+        load_inertia : array_like
+            Load inertia at the output J [kg·m²], > 0.
+
+        Examples
+        --------
+        >>> round(gear("CSF-8-100-1U").natural_frequency(0.002), 1)
+        95.5
+        """
+        J = as_array("load_inertia", load_inertia, "kg*m^2", "positive")
+        out = _natural_frequency(self.stiffness.K1, J)
+        return float(out) if np.ndim(out) == 0 else out
 
     # -- bearings -----------------------------------------------------------------------------
     @property
     def output_bearing(self) -> OutputBearing:
-        """The output bearing of this size (Table 13), SI."""
-        r = _indexed("output_bearing", "size").loc[self.size]
+        """The output bearing of this size (Table 13), SI.
+
+        ``allowable_radial_load`` is None for the 2XH-F and for a code without its model: Table
+        13 defines it at the middle of an output shaft, which only the 1U and 2XH-J have.
+        """
+        r = self._row
+        shaft = self.model in ("1U", "2XH-J")
         return OutputBearing(
-            pitch_diameter=units.from_mm(float(r["pitch_diameter_mm"])),
-            offset=units.from_mm(float(r["offset_mm"])),
-            dynamic_rating=float(r["dynamic_rating_x100N"]) * 100.0,
-            static_rating=float(r["static_rating_x100N"]) * 100.0,
-            allowable_moment=float(r["allowable_moment_Nm"]),
-            moment_stiffness=float(r["moment_stiffness_Nm_per_rad"]),
-            allowable_radial_load=float(r["allowable_radial_load_N"]),
-            allowable_axial_load=float(r["allowable_axial_load_N"]),
+            pitch_diameter=float(r["pitch_diameter"]), offset=float(r["offset"]),
+            dynamic_rating=float(r["dynamic_rating"]), static_rating=float(r["static_rating"]),
+            allowable_moment=float(r["allowable_moment"]), moment_stiffness=float(r["moment_stiffness"]),
+            allowable_radial_load=float(r["allowable_radial_load"]) if shaft else None,
+            allowable_axial_load=float(r["allowable_axial_load"]),
         )
 
     @property
@@ -339,6 +343,34 @@ class Gear:
                          float(r[f"bearing_{ab}_static_rating_N"]))
             for ab in "AB"
         )
+
+    @property
+    def assembly_tolerances(self) -> pd.DataFrame:
+        """Recommended tolerances for assembly of the 2XH gearhead [m] (Table 19).
+
+        Table 19 is for the 2XH only ("For peak performance of the CSF-mini, Gearhead Type 2XH");
+        the 1U is a complete unit. Columns ``item``, ``tolerance`` and ``tolerance_no_oldham``
+        (the value in parentheses, for a wave generator without Oldham coupling; NaN where the
+        catalog prints none), indexed by symbol.
+
+        Examples
+        --------
+        >>> round(float(gear("CSF-14-100-2XH-F").assembly_tolerances.loc["a", "tolerance"]) * 1e3, 3)
+        0.011
+        >>> gear("CSF-14-100-1U").assembly_tolerances
+        Traceback (most recent call last):
+        ...
+        csfmini.errors.CatalogError: CSF-14-100-1U: Table 19 (recommended tolerances for assembly) is for the 2XH gearhead only
+        """
+        if _FAMILY[self._need("the assembly tolerances")] != "2XH":
+            raise CatalogError(f"{self.code}: Table 19 (recommended tolerances for assembly) is for the 2XH gearhead only")
+        t = table("assembly_tolerances")
+        t = t[t["size"] == self.size]
+        return pd.DataFrame({
+            "item": t["item"].to_numpy(),
+            "tolerance": units.from_mm(t["tolerance_mm"].to_numpy(dtype=float)),
+            "tolerance_no_oldham": units.from_mm(t["tolerance_no_oldham_mm"].to_numpy(dtype=float)),
+        }, index=pd.Index(t["symbol"].to_numpy(), name="symbol"))
 
     def positioning_budget(self, torque: float, *, oldham: bool = True) -> pd.Series:
         """Angular error budget of a reversing axis at a torque amplitude [rad].
@@ -367,8 +399,6 @@ class Gear:
         >>> round(units.to_arcmin(b["lost_motion"]), 2)
         10.04
         """
-        from .stiffness import lost_motion, torsion_angle
-
         s = self.stiffness
         if oldham:
             try:
@@ -413,8 +443,6 @@ class Gear:
         >>> gear("CSF-14-100-1U").input_shaft_allowable_radial_load(8.0)
         20.0
         """
-        from ._validate import as_array
-        from .curves import Curve, curve_data
         from .efficiency import CurveValue
 
         if self._need("the input shaft load") != "1U":
@@ -517,7 +545,6 @@ class Gear:
         >>> round(units.to_Ncm(gear("CSF-8-100-2XH-F").input_torque(2.0, 1000.0, 20.0)), 2)
         2.62
         """
-        from ._validate import as_array
 
         T = np.abs(as_array("output_torque", output_torque, "N*m"))
         eta = np.asarray(self.efficiency(input_speed, ambient_temperature, np.where(T > 0, T, 1.0), data_dir=data_dir))
@@ -542,7 +569,6 @@ class Gear:
         >>> round(gear("CSF-8-100-2XH-F").input_power(2.0, 1000.0, 20.0), 3)  # 2.094 W out, 76 % efficient
         2.746
         """
-        from ._validate import as_array
 
         w_in = np.asarray(as_array("input_speed", input_speed, "r/min", "positive")) * 2 * np.pi / 60
         out = np.asarray(self.input_torque(output_torque, input_speed, ambient_temperature, data_dir=data_dir)) * w_in
@@ -567,7 +593,6 @@ class Gear:
         >>> gear("CSF-11-50-2XH-F").check_bolts(20.0)["holds"].to_dict()
         {'case': False, 'output_flange': True}
         """
-        from ._validate import as_array
 
         T = abs(float(as_array("torque", torque, "N*m")))
         b = self.bolts
@@ -593,7 +618,6 @@ class Gear:
         >>> round(gear("CSF-8-100-2XH-F").power_loss(2.0, 1000.0, 20.0), 3)
         0.652
         """
-        from ._validate import as_array
 
         T = np.abs(as_array("output_torque", output_torque, "N*m"))
         w_in = np.asarray(as_array("input_speed", input_speed, "r/min", "positive")) * 2 * np.pi / 60
@@ -655,7 +679,6 @@ class Gear:
         >>> gear("CSF-14-50-1U").check_input_shaft(15.0, 8.0)["holds"]
         True
         """
-        from ._validate import as_array
 
         Fr = float(as_array("radial_load", radial_load, "N", "nonnegative"))
         allowable = float(self.input_shaft_allowable_radial_load(axial_load))
@@ -689,8 +712,8 @@ class Gear:
     @property
     def mass(self) -> float:
         """Mass [kg] (weight rows of Tables 6, 9, 12)."""
-        model = self._need("the mass", full=True)
-        return float(_indexed("masses", "model", "size").loc[(model, self.size), "mass_g"]) / 1000.0
+        self._need("the mass", full=True)
+        return self._value("mass")
 
     @property
     def dimensions(self) -> pd.DataFrame:
@@ -716,14 +739,27 @@ class Gear:
         return pd.Series(units.from_mm(t["tolerance_mm"].to_numpy()), index=t["symbol"] + ": " + t["item"])
 
     # -- checks -----------------------------------------------------------------------------------
-    def check(self, duty, **options):
+    def check(self, duty, options: SelectionOptions | None = None, **overrides) -> CheckReport:
         """Every selection check of this variant for a duty cycle, explained in plain language.
 
-        See :func:`csfmini.selection.check`; the options are those of :func:`csfmini.select`.
-        """
-        from .selection import check
+        See :func:`csfmini.check`; ``options`` and the keywords are those of :func:`csfmini.select`.
 
-        return check(self, duty, **options)
+        Parameters
+        ----------
+        duty : DutyCycle
+            The duty cycle.
+        options : SelectionOptions, optional
+            The assumptions.
+        **overrides
+            Fields of :class:`~csfmini.SelectionOptions`.
+
+        Examples
+        --------
+        >>> from csfmini import DutyCycle
+        >>> gear("CSF-8-100-1U").check(DutyCycle([1.0], [10.0], [1.0])).passes
+        True
+        """
+        return _check(self, duty, options, **overrides)
 
     # -- tables -----------------------------------------------------------------------------------
     def to_series(self) -> pd.Series:
@@ -875,7 +911,7 @@ def gear(code: str) -> Gear:
     if special:
         rest = rest[:-1]
     model = "-".join(rest) if rest else None
-    _check_variant(size, ratio, model, code)
+    check_variant(size, ratio, model, code)
     return Gear(size, ratio, model, special)
 
 

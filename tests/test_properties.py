@@ -91,6 +91,7 @@ duty_phases = st.lists(st.tuples(st.floats(0.0, 30.0), st.floats(1.0, 80.0), st.
 @given(duty_phases, st.floats(1.0, 3.0), st.floats(0.0, 200.0), st.floats(1.0, 2.0))
 def test_selection_verdicts_never_improve_when_a_load_grows(ph, k, Fr, kf):
     T, n, t = (list(x) for x in zip(*ph))
+    assume(max(T) >= 1e-3)  # equation 9 needs an average torque > 0; select() refuses a torque-free duty
     base = csfmini.DutyCycle(T, n, t, radial_load=Fr, radial_arm=0.02, momentary=(max(T) * 1.5 + 0.1, max(n), 0.02))
     more = csfmini.DutyCycle([x * k for x in T], n, t, radial_load=Fr * kf, radial_arm=0.02,
                              momentary=((max(T) * 1.5 + 0.1) * k, max(n), 0.02))
@@ -101,6 +102,6 @@ def test_selection_verdicts_never_improve_when_a_load_grows(ph, k, Fr, kf):
 
 def test_regression_subnormal_radial_load_gives_infinite_safety():
     """Found by hypothesis: a radial load of 2.2e-308 N overflowed C0/P0 into a RuntimeWarning."""
-    duty = csfmini.DutyCycle([0.0], [1.0], [1.0], radial_load=2.2250738585072014e-308, radial_arm=0.02)
+    duty = csfmini.DutyCycle([1.0], [1.0], [1.0], radial_load=2.2250738585072014e-308, radial_arm=0.02)
     r = csfmini.select(duty)
     assert np.isinf(r["static_safety_value"]).all() and r["static_safety_ok"].all()

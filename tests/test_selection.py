@@ -53,8 +53,11 @@ def test_models_filter_and_motor_speed():
     r = csfmini.select(pick_and_place(), models=["2XH-J"])
     assert len(r) == 13 and set(r["model"]) == {"2XH-J"}
     fast = csfmini.select(pick_and_place(), max_motor_speed=3000).set_index("code")
-    assert fast.loc["CSF-11-100-1U", "max_input_speed_limit"] == 3000
-    assert not fast.loc["CSF-11-100-1U", "max_input_speed_ok"]
+    # the motor's limit is a check of its own, beside the catalog's: a reader sees which governs
+    assert fast.loc["CSF-11-100-1U", "max_input_speed_limit"] == 8500
+    assert fast.loc["CSF-11-100-1U", "max_input_speed_ok"]
+    assert fast.loc["CSF-11-100-1U", "motor_speed_limit"] == 3000
+    assert not fast.loc["CSF-11-100-1U", "motor_speed_ok"]
     with pytest.raises(InvalidInputError, match="models must be one of '1U', '2XH-F', '2XH-J', got '2XH'"):
         csfmini.select(pick_and_place(), models="2XH")
 
@@ -144,9 +147,11 @@ def test_gear_check_explains_failures():
     assert not report.passes
     text = str(report)
     assert text.startswith("CSF-11-100-2XH-F: FAILS")
-    assert "peak torque of the phases 12 N·m exceeds the limit for repeated peak torque (Table 2), 11 N·m, by 9.1 %" in text
-    assert "momentary torque 30 N·m exceeds the limit for momentary torque (Table 2), 25 N·m, by 20.0 %" in text
-    assert "output flange bolts (Table 23), 26 N·m, by 15.4 %" in text
+    # margin = limit/value - 1: 11/12 - 1 = -8.3 %, 25/30 - 1 = -16.7 %, 26/30 - 1 = -13.3 %
+    assert "peak torque of the phases 12 N·m exceeds the limit for repeated peak torque (Table 2), 11 N·m: margin -8.3 %" in text
+    assert ("momentary torque 30 N·m exceeds the limit for momentary torque (Table 2), 25 N·m: margin -16.7 % "
+            "(momentary peaks (collision, emergency stop) must never occur in the normal operating cycle)") in text
+    assert "output flange bolts (Table 23), 26 N·m: margin -13.3 %" in text
     assert not report.table.loc["peak_torque", "holds"]
     assert "<b>CSF-11-100-2XH-F</b>" in report._repr_html_()
 
