@@ -15,6 +15,7 @@ csfmini.errors.OutOfRangeError: load_factor must lie in [1, 3] (list 3), got 5.0
 from __future__ import annotations
 
 import dataclasses
+import functools
 from dataclasses import dataclass
 from typing import Any
 
@@ -68,16 +69,37 @@ def static_safety_limit(*, impact: bool = False, oscillating: bool = False, high
     >>> static_safety_limit(), static_safety_limit(oscillating=True), static_safety_limit(impact=True)
     (1.5, 2.0, 3.0)
     """
+    return _list4()[(bool(impact), bool(oscillating), bool(high_accuracy))]
+
+
+@functools.cache
+def _list4() -> dict[tuple[bool, bool, bool], float]:
+    """List 4 (``static_safety.csv``) for every combination of impact, oscillation, high accuracy."""
     t = table("static_safety")
     rotation = t[t["group"] == "rotation"].set_index(["rotating_condition", "load_condition"])["fs_min"]
     requirement = t[t["group"] == "requirement"].set_index("load_condition")["fs_min"]
-    if high_accuracy:
-        return float(requirement["High accuracy required"])
-    if impact:
-        return float(rotation[("Normally rotating", "Impact loads")])
-    if oscillating:
-        return float(rotation[("Normally not rotating", "Slight oscillations")])
-    return float(rotation[("Normally rotating", "Normal loads")])
+    out = {}
+    for impact in (False, True):
+        for oscillating in (False, True):
+            for high_accuracy in (False, True):
+                if high_accuracy:
+                    value = requirement["High accuracy required"]
+                elif impact:
+                    value = rotation[("Normally rotating", "Impact loads")]
+                elif oscillating:
+                    value = rotation[("Normally not rotating", "Slight oscillations")]
+                else:
+                    value = rotation[("Normally rotating", "Normal loads")]
+                out[(impact, oscillating, high_accuracy)] = float(value)
+    return out
+
+
+@functools.cache
+def _rated(life_basis: str) -> tuple[float, float]:
+    """(Ln [h], Nr [r/min]) of the CSF series for a life basis (``rated_life.csv``)."""
+    lives = table("rated_life").set_index(["series", "life_basis"])
+    row = lives.loc[("CSF", life_basis)]
+    return float(row["rated_life_h"]), float(row["rated_input_speed_rpm"])
 
 
 @dataclass(frozen=True)
@@ -194,14 +216,12 @@ class SelectionOptions:
     @property
     def rated_life(self) -> float:
         """Rated life Ln of the wave generator for the life basis [h] (catalog p. 08, ``rated_life.csv``)."""
-        lives = table("rated_life").set_index(["series", "life_basis"])["rated_life_h"]
-        return float(lives.loc[("CSF", self.life_basis)])
+        return _rated(self.life_basis)[0]
 
     @property
     def rated_input_speed(self) -> float:
         """Rated input speed Nr of equation 9 [r/min] (``rated_life.csv``)."""
-        lives = table("rated_life").set_index(["series", "life_basis"])["rated_input_speed_rpm"]
-        return float(lives.loc[("CSF", self.life_basis)])
+        return _rated(self.life_basis)[1]
 
     def replace(self, **changes) -> "SelectionOptions":
         """A copy with some fields changed (validated again).
