@@ -1,23 +1,71 @@
 """Command line: ``csfmini select DUTY.csv|DUTY.toml`` prints the ranked candidates.
 
-Exit status: 0 when a candidate passes, 1 when none does, 2 on bad input.
+``csfmini select`` prints a table (default), CSV, JSON or Markdown. Every option's default is
+the field of :class:`csfmini.SelectionOptions` of the same name; nothing is repeated here.
+A TOML duty file may describe the motion instead of the phases (a ``[motion]`` table, see
+:meth:`csfmini.DutyCycle.from_toml`) and name the motor (a ``[motor]`` table: ``rated_torque``
+[N·m], ``peak_torque`` [N·m], ``max_speed`` [r/min], ``inertia`` [kg·m²], ``name``), which adds
+the motor checks. ``csfmini digitize`` digitizes a catalog figure (:mod:`csfmini.digitize_map`).
+
+Exit status: 0 when a candidate passes, 1 when none does, 2 on bad input (with a message on
+standard error, never a traceback).
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
+import inspect
 import json
 import sys
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from .duty import DutyCycle
-from .errors import CatalogError
-from .gear import MODELS
+from .duty import DutyCycle, read_toml
+from .errors import CatalogError, DutyCycleError
+from .options import LIFE_BASES, SelectionOptions, static_safety_limit
 from .selection import CHECKS, select
+from .variants import MODELS
+
+try:  # H-motion's module (issue 10); csfmini select works without it, a [motor] table then cannot be read
+    from .motor import Motor
+except ImportError as _exc:  # pragma: no cover - depends on the checkout
+    Motor = None
+    _MOTOR_MISSING = str(_exc)
+
+try:  # the digitizer's command; its optional dependencies (the digitize extra) may be missing
+    from . import digitize_map
+except ImportError as _exc:  # pragma: no cover - depends on the installation
+    digitize_map = None
+    _DIGITIZE_MISSING = str(_exc)
+
+__all__ = ["main", "read_duty_file"]
 
 SUMMARY = ["code", "passes", "failed_checks", "governing_check", "min_margin"]
+VALUES = [f"{c}_value" for c in ("average_torque", "peak_torque", "max_input_speed", "wave_generator_life")]
+EFFICIENCY = ["efficiency_min", "efficiency_uncertainty", "motor_torque_peak", "efficiency_source"]
+MOTOR_KEYS = ("rated_torque", "peak_torque", "max_speed", "inertia", "name")
+
+# command-line option -> (SelectionOptions field, type, unit and meaning)
+OPTIONS = {
+    "--life": ("required_life", float, "required life [h]"),
+    "--life-basis": ("life_basis", str, "rated life basis of the wave generator"),
+    "--motor-speed": ("max_motor_speed", float, "the motor's maximum speed [r/min]"),
+    "--models": ("models", str, "restrict to these models"),
+    "--load-factor": ("load_factor", float, "bearing load factor fw, list 3 (1 to 3)"),
+    "--static-safety": ("static_safety", float, "lower limit of the static safety factor; default: list 4 decides"),
+    "--high-accuracy": ("high_accuracy", bool, "high accuracy is required of the output bearing (list 4: fs >= 3)"),
+    "--max-windup": ("max_windup", float, "allowed torsion angle at the peak torque [rad]"),
+    "--service-factor": ("service_factor", float, "factor (>= 1) on the duty's torques and speeds"),
+    "--temperature": ("ambient_temperature", float,
+                      "ambient temperature [°C]: adds efficiency, motor torque and loss (estimated curves)"),
+    "--load-inertia": ("load_inertia", float, "load inertia at the output [kg·m²]"),
+    "--min-natural-frequency": ("min_natural_frequency", float, "lowest allowed natural frequency [Hz]"),
+    "--max-position-error": ("max_position_error", float, "allowed position error of the output [rad]"),
+}
+INPUT_ERRORS = (ValueError, CatalogError, KeyError, OSError, OverflowError, RecursionError, TypeError)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -25,57 +73,175 @@ def _parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
     s = sub.add_parser("select", help="rank every CSF-mini variant for a duty cycle")
     s.add_argument("duty", help="duty cycle file, .csv or .toml (see csfmini.DutyCycle.from_csv / from_toml)")
-    s.add_argument("--life", type=float, default=7000.0, help="required life [h] (default 7000)")
-    s.add_argument("--life-basis", choices=["L10", "L50"], default="L10", help="rated life basis of the wave generator")
-    s.add_argument("--motor-speed", type=float, default=None, help="the motor's maximum speed [r/min]")
-    s.add_argument("--models", nargs="+", choices=MODELS, default=None, help="restrict to these models")
-    s.add_argument("--load-factor", type=float, default=1.0, help="bearing load factor fw, list 3 (1 to 3)")
-    s.add_argument("--static-safety", type=float, default=1.5, help="lower limit of the static safety factor, list 4")
-    s.add_argument("--max-windup", type=float, default=None, help="allowed torsion angle at the peak torque [rad]")
-    s.add_argument("--temperature", type=float, default=None,
-                   help="ambient temperature [°C]: adds efficiency, motor torque and loss (estimated curves)")
+    defaults = SelectionOptions()
+    for flag, (field, kind, meaning) in OPTIONS.items():
+        default = getattr(defaults, field)
+        shown = f" (default {default:g})" if isinstance(default, float) else ""
+        kw = dict(dest=field, default=argparse.SUPPRESS, help=meaning + shown)
+        if kind is bool:
+            s.add_argument(flag, action="store_true", **kw)
+        elif field == "models":
+            s.add_argument(flag, nargs="+", choices=MODELS, **kw)
+        elif field == "life_basis":
+            s.add_argument(flag, choices=LIFE_BASES, **kw)
+        else:
+            s.add_argument(flag, type=kind, **kw)
     s.add_argument("--format", choices=["table", "csv", "json", "markdown"], default="table")
     s.add_argument("--all-columns", action="store_true", help="every check's value, limit, margin (table/markdown)")
+    d = sub.add_parser("digitize", help="digitize a catalog figure (csfmini.digitize_map)")
+    if digitize_map is not None:
+        digitize_map.add_arguments(d)
+    else:  # pragma: no cover - depends on the installation
+        d.add_argument("arguments", nargs=argparse.REMAINDER)
     return p
+
+
+def read_duty_file(path: str | Path):
+    """Read a duty cycle file and the motor it names.
+
+    Parameters
+    ----------
+    path : str or Path
+        A ``.csv`` or ``.toml`` duty cycle (:meth:`csfmini.DutyCycle.read`); a TOML file may
+        add a ``[motor]`` table (``rated_torque`` [N·m], ``peak_torque`` [N·m], ``max_speed``
+        [r/min], ``inertia`` [kg·m²], ``name``).
+
+    Returns
+    -------
+    (DutyCycle, Motor or None)
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> path = Path(tempfile.mkdtemp()) / "d.toml"
+    >>> _ = path.write_text("[[phases]]\\ntorque = 2.0\\nspeed = 30\\nduration = 1.0\\n")
+    >>> duty, motor = read_duty_file(path)
+    >>> duty.n_phases, motor
+    (1, None)
+    """
+    if Path(path).suffix.lower() != ".toml":
+        return DutyCycle.read(path), None
+    data = read_toml(path)
+    spec = data.pop("motor", None)
+    duty = DutyCycle.from_dict(data, source=repr(str(path)))
+    if spec is None:
+        return duty, None
+    if not isinstance(spec, dict):
+        raise DutyCycleError(f"{str(path)!r}: motor must be a table ([motor]), got {spec!r}"[:200])
+    unknown = sorted(set(spec) - set(MOTOR_KEYS))
+    if unknown:
+        raise DutyCycleError(f"{str(path)!r}: [motor] has unknown key(s) {unknown}; valid: {', '.join(MOTOR_KEYS)}")
+    missing = [k for k in MOTOR_KEYS[:4] if k not in spec]
+    if missing:
+        raise DutyCycleError(f"{str(path)!r}: [motor] needs {', '.join(missing)} "
+                             "(rated_torque [N·m], peak_torque [N·m], max_speed [r/min], inertia [kg·m²])")
+    if Motor is None:  # pragma: no cover - depends on the checkout
+        raise DutyCycleError(f"{str(path)!r}: a [motor] table needs csfmini.motor ({_MOTOR_MISSING})")
+    return duty, Motor(**spec)
+
+
+def _run_select(duty: DutyCycle, opts: SelectionOptions, given: set[str]) -> pd.DataFrame:
+    """select() with the options: whole when it takes ``options=``, else field by field."""
+    params = inspect.signature(select).parameters
+    if "options" in params:
+        return select(duty, options=opts)
+    unsupported = sorted(f for f in given if f not in params)  # pragma: no cover - until select takes options=
+    if unsupported:  # pragma: no cover
+        flags = [flag for flag, (field, _, _) in OPTIONS.items() if field in unsupported]
+        raise DutyCycleError(f"{', '.join(flags)}: not supported by this version of select() yet")
+    fields = {f.name: getattr(opts, f.name) for f in dataclasses.fields(opts) if f.name in params}  # pragma: no cover
+    if fields.get("static_safety", 0) is None:  # pragma: no cover
+        fields["static_safety"] = static_safety_limit(impact=duty.momentary is not None,
+                                                      oscillating=duty.oscillation is not None,
+                                                      high_accuracy=opts.high_accuracy)
+    return select(duty, **fields)  # pragma: no cover
 
 
 def _markdown(frame: pd.DataFrame) -> str:
     def cell(x):
         if isinstance(x, (float, np.floating)):
             return "" if np.isnan(x) else f"{x:.4g}"
-        return "" if x is pd.NA else str(x)
-    lines = ["| " + " | ".join(frame.columns) + " |", "|" + "---|" * len(frame.columns)]
+        return "" if x is pd.NA or x is None else str(x).replace("|", "\\|")
+    lines = ["| " + " | ".join(map(str, frame.columns)) + " |", "|" + "---|" * len(frame.columns)]
     lines += ["| " + " | ".join(cell(x) for x in row) + " |" for row in frame.itertuples(index=False)]
     return "\n".join(lines)
 
 
-def main(argv: list[str] | None = None) -> int:
-    args = _parser().parse_args(argv)
-    try:
-        duty = DutyCycle.read(args.duty)
-        ranked = select(duty, required_life=args.life, life_basis=args.life_basis, max_motor_speed=args.motor_speed,
-                        models=args.models, load_factor=args.load_factor, static_safety=args.static_safety,
-                        max_windup=args.max_windup, ambient_temperature=args.temperature)
-    except (ValueError, CatalogError) as exc:
-        print(f"csfmini: error: {exc}", file=sys.stderr)
-        return 2
-    columns = SUMMARY + [f"{c}_value" for c in ("average_torque", "peak_torque", "max_input_speed", "wave_generator_life")]
-    if args.temperature is not None:
-        columns += ["efficiency_min", "efficiency_uncertainty", "motor_torque_peak", "efficiency_source"]
-    view = ranked if args.all_columns or args.format in ("csv", "json") else ranked[columns]
-    if args.format == "csv":
+def _jsonable(value):
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        return {k: _jsonable(v) for k, v in dataclasses.asdict(value).items()}
+    if isinstance(value, (tuple, list)):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, float) and not np.isfinite(value):
+        return None
+    return value
+
+
+def _units(ranked: pd.DataFrame) -> dict:
+    units = ranked.attrs.get("units")
+    if not units:  # pd.concat drops attrs: the checks say their units
+        units = {f"{c.name}_{part}": c.unit for c in CHECKS for part in ("value", "limit")}
+    return dict(units)
+
+
+def _print(ranked: pd.DataFrame, duty: DutyCycle, opts: SelectionOptions, fmt: str, all_columns: bool) -> None:
+    columns = SUMMARY + VALUES + (EFFICIENCY if opts.ambient_temperature is not None else [])
+    view = ranked if all_columns or fmt in ("csv", "json") else ranked[[c for c in columns if c in ranked]]
+    if fmt == "csv":
         sys.stdout.write(view.to_csv(index=False))
-    elif args.format == "json":
+    elif fmt == "json":
         records = json.loads(view.to_json(orient="records"))
-        print(json.dumps({"duty": repr(duty), "units": ranked.attrs["units"], "candidates": records}, indent=1))
-    elif args.format == "markdown":
+        document = {"duty": repr(duty), "options": _jsonable(opts), "units": _units(ranked), "candidates": records}
+        print(json.dumps(document, indent=1, allow_nan=False, default=str))
+    elif fmt == "markdown":
         print(_markdown(view))
     else:
         with pd.option_context("display.width", 200, "display.max_columns", None, "display.max_rows", None,
                                "display.float_format", "{:.4g}".format):
             print(repr(duty))
             print(view.to_string(index=False))
+
+
+def _select(args: argparse.Namespace) -> int:
+    given = {field for field, _, _ in OPTIONS.values() if hasattr(args, field)}
+    duty, motor = read_duty_file(args.duty)
+    fields = {f: getattr(args, f) for f in given}
+    if motor is not None:
+        fields["motor"] = motor
+    opts = SelectionOptions.build(None, **fields)
+    ranked = _run_select(duty, opts, given)
+    _print(ranked, duty, opts, args.format, args.all_columns)
     return 0 if bool(ranked["passes"].any()) else 1
+
+
+def _digitize(args: argparse.Namespace) -> int:
+    if digitize_map is None:  # pragma: no cover - depends on the installation
+        print(f"csfmini: error: csfmini digitize is not available: {_DIGITIZE_MISSING} "
+              "(install the digitize extra: pip install 'csfmini[digitize]')", file=sys.stderr)
+        return 2
+    status = digitize_map.run(args)
+    return 0 if status is None else int(status)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line; return the exit status (0 pass, 1 no candidate passes, 2 bad input).
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments (default ``sys.argv[1:]``).
+
+    Returns
+    -------
+    int
+    """
+    args = _parser().parse_args(argv)
+    try:
+        return _select(args) if args.command == "select" else _digitize(args)
+    except INPUT_ERRORS as exc:
+        message = str(exc.args[0]) if isinstance(exc, KeyError) and exc.args else str(exc)
+        print(f"csfmini: error: {message or type(exc).__name__}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":  # pragma: no cover
