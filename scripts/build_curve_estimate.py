@@ -2,8 +2,8 @@
 
 Nobody here has the figure images, so the default curves are built from a small physical model
 anchored on every number the catalog text prints about them, and checked against the physical
-constraints of ../shared/catalog/NOTES.md. Every point is marked ``source = estimate`` with a
-stated uncertainty. Run from the repository root:
+constraints of data/DERIVATIONS.md#physical-constraints-of-the-curves. Every point is marked
+``source = estimate`` with a stated uncertainty. Run from the repository root:
 
     .venv/bin/python scripts/build_curve_estimate.py
 
@@ -158,7 +158,7 @@ def rows():
 
 
 def check(tables) -> None:
-    """The constraints of NOTES.md, asserted on the values written."""
+    """The constraints of data/DERIVATIONS.md#physical-constraints-of-the-curves, asserted on the values written."""
     eff = {(r["size"], r["ratio"], r["input_speed_rpm"], r["ambient_temperature_C"]): r["efficiency_percent"] for r in tables["efficiency"]}
     assert eff[(8, 100, 1000, 20)] == 77.0
     ke = {r["torque_ratio"]: r["compensation_coefficient"] for r in tables["efficiency_compensation"]}

@@ -9,7 +9,7 @@ For each CSV of ``data/tables``:
   and no header cites a line without them;
 - its header uses only the documented keys (``csfmini.catalog.HEADER_KEYS``).
 
-Every ``data/DERIVATIONS.md#anchor`` cited anywhere in the repository names a heading of that
+Every ``data/DERIVATIONS.md#<anchor>`` cited anywhere in the repository names a heading of that
 file, and nothing in ``data/`` cites the reading notes outside the repository.
 
 The catalog text is read from ``../shared/catalog/`` beside the checkout (or
@@ -265,8 +265,22 @@ def test_derivation_anchors_cited_anywhere_exist():
         for m in re.finditer(r"DERIVATIONS\.md#([\w\-]+)", path.read_text(encoding="utf-8")):
             cited.append((path.relative_to(ROOT), m[1]))
     assert cited, "nothing cites data/DERIVATIONS.md"
+    page = DERIVATIONS.read_text(encoding="utf-8")
+    cited += [(DERIVATIONS.relative_to(ROOT), a) for a in re.findall(r"\]\(#([\w\-]+)\)", page)]
     missing = [(str(p), a) for p, a in cited if a not in anchors]
     assert not missing, f"anchors not in data/DERIVATIONS.md: {missing}"
+
+
+def test_errata_cite_the_lines_of_their_printed_cells():
+    """Each row of ERRATA.md's table names the line where the printed value stands."""
+    lines = catalog_lines()
+    rows = [r for r in (ROOT / "data" / "ERRATA.md").read_text(encoding="utf-8").splitlines() if re.match(r"\| E\d+ \|", r)]
+    assert len(rows) >= 6
+    for row in rows:
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        n = int(re.search(r"\(line (\d+)\)", cells[1])[1])
+        assert _key(float(cells[2])) in numbers_of_text(lines[n - 1]), (cells[0], n, lines[n - 1])
+        assert cells[4] in ("established", "plausible"), cells[0]
 
 
 def test_data_cites_nothing_outside_the_repository():

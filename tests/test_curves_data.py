@@ -96,7 +96,7 @@ def test_energy_balance(g):
 
 
 def test_energy_balance_figure_of_notes():
-    """NOTES.md: for CSF-8-100 at 1000 r/min, 20 °C the loss at rated torque is about 0.7 N·cm."""
+    """data/DERIVATIONS.md#physical-constraints-of-the-curves: for CSF-8-100 at 1000 r/min, 20 °C the loss at rated torque is about 0.7 N·cm."""
     g = csfmini.gear("CSF-8-100")
     eta = g.efficiency(1000.0, 20.0, g.rated_torque)
     assert units.to_Ncm((1 - eta) * g.rated_torque / (g.ratio * eta)) == pytest.approx(0.72, abs=0.01)

@@ -15,7 +15,7 @@ CASES = [
     # (code, attribute path, printed value, printed text, to-SI factor, citation)
     ("CSF-5-30-1U", "rated_torque", 0.25, "0.25", 1, "Table 2, line 133"),
     ("CSF-5-100-1U", "momentary_torque_limit", 2.7, "2.7", 1, "Table 2, line 135"),
-    ("CSF-8-50-1U", "repeated_peak_torque", 3.3, "3.3", 1, "Table 2, line 138"),
+    ("CSF-8-50-1U", "repeated_peak_torque", 3.3, "3.3", 1, "Table 2, line 137"),
     ("CSF-8-100-1U", "average_torque_limit", 3.3, "3.3", 1, "Table 2, line 138"),
     ("CSF-11-50-1U", "momentary_torque_limit", 17, "17", 1, "Table 2, line 140"),
     ("CSF-11-100-1U", "rated_torque", 5.0, "5.0", 1, "Table 2, line 141"),
@@ -26,7 +26,7 @@ CASES = [
     ("CSF-11-50-1U", "average_input_speed_limit", 3500, "3,500", 1, "Table 2, line 140"),
     ("CSF-8-50-1U", "moment_of_inertia", 3.0e-3, "3.0e-3", 1e-4, "Table 2, line 137 (1U, kg·cm²)"),
     ("CSF-11-50-2XH-F", "moment_of_inertia", 1.4e-2, "1.4e-2", 1e-4, "Table 2, line 140 (2XH, kg·cm²)"),
-    ("CSF-14-80-2XH-J", "moment_of_inertia", 3.4e-2, "3.4e-2", 1e-4, "Table 2, line 143 (merged cell, NOTES.md)"),
+    ("CSF-14-80-2XH-J", "moment_of_inertia", 3.4e-2, "3.4e-2", 1e-4, "Table 2, line 143 (merged cell, data/DERIVATIONS.md#table-2-size-14-merged-cells)"),
     ("CSF-11-100-1U", "ratcheting_torque", 43, "43", 1, "Table 3, line 202"),
     ("CSF-14-80-1U", "ratcheting_torque", 110, "110", 1, "Table 3, line 203"),
     ("CSF-5-30-1U", "buckling_torque", 9.8, "9.8", 1, "Buckling torque, line 241"),
@@ -82,16 +82,16 @@ def test_at_least_thirty_cited_spot_checks():
 
 def test_bolt_table_values():
     b = csfmini.gear("CSF-14-100-1U").bolts
-    assert b.loc["case", "torque_capacity"] == 57  # Table 21, line 906
+    assert b.loc["case", "torque_capacity"] == 57  # Table 21, line 905
     assert b.loc["case", "bolt_length"] == pytest.approx(6.0e-3)  # erratum E6 (printed 60)
     f = csfmini.gear("CSF-11-100-2XH-F").bolts
-    assert f.loc["output_flange", "number_of_bolts"] == 6  # Table 23, line 939
-    assert f.loc["output_flange", "torque_capacity"] == 26  # Table 23, line 946
+    assert f.loc["output_flange", "number_of_bolts"] == 6  # Table 23, line 928 (the label "Table 23" is an interpretation, bolts.csv)
+    assert f.loc["output_flange", "torque_capacity"] == 26  # Table 23, line 933
 
 
 def test_dimension_values():
     d = csfmini.gear("CSF-14-100-1U").dimensions
-    assert d.loc["B", "nominal"] == pytest.approx(95.4e-3)  # Table 4, line 284
+    assert d.loc["B", "nominal"] == pytest.approx(95.4e-3)  # Table 4, line 285
     assert d.loc["□Z", "lower_deviation"] == pytest.approx(-0.50e-3)  # Table 6, line 289
     assert d.loc["Y", "thread"] == "M5"  # Table 6 'M5X10'
     j = csfmini.gear("CSF-5-50-2XH-J").dimensions
@@ -101,11 +101,11 @@ def test_dimension_values():
 
 def test_input_bearings_of_the_1U():
     a, b = csfmini.gear("CSF-14-100-1U").input_bearings
-    assert (a.designation, a.dynamic_rating, b.static_rating) == ("6900ZZ", 2700, 505)  # Table 20, line 889
+    assert (a.designation, a.dynamic_rating, b.static_rating) == ("6900ZZ", 2700, 505)  # Table 20, line 887
 
 
 def _catalog_lines():
-    """The catalog text beside the checkout (../shared/catalog), as CI and developers have it."""
+    """The catalog text beside the checkout (``../shared/catalog``, outside the repository), as CI and developers have it."""
     import os
     from pathlib import Path
     root = Path(__file__).resolve().parents[1]
@@ -124,3 +124,21 @@ def test_citation_points_at_the_printed_number(case):
     text = case[3]
     forms = {text, text.split("e")[0], text.replace("e4", "X104")}
     assert any(re.search(r"(^|[\s(])" + re.escape(t) + r"($|[\s)x])", lines[n - 1]) for t in forms), (case[5], lines[n - 1])
+
+
+@pytest.mark.parametrize("case", [c for c in CASES if c[5].startswith(("Table 2,", "Table 3,")) and "merged" not in c[5]],
+                         ids=lambda c: f"{c[0]}:{c[1]}")
+def test_cited_row_is_the_variants_row(case):
+    """A number on the right line but in another variant's row is a wrong citation (issue 9).
+
+    Table 2 starts each row with the ratio (the size only on the middle row); Table 3 with the size.
+    """
+    import re
+    lines = _catalog_lines()
+    n = int(re.search(r"line (\d+)", case[5]).group(1))
+    tokens = lines[n - 1].split()
+    size, ratio = (int(x) for x in case[0].split("-")[1:3])
+    if case[5].startswith("Table 2,"):
+        assert str(ratio) in tokens[:2], (case[5], lines[n - 1])
+    else:
+        assert tokens[0] == str(size), (case[5], lines[n - 1])
