@@ -540,7 +540,7 @@ def _torque_model(load_inertia, friction_torque, viscous_friction, gravity_torqu
             bad = ~np.isfinite(e)
             if bad.any():
                 i = int(np.argmax(bad.ravel()))
-                raise MotionError(f"external_torque returned {e.ravel()[i]!r} at t = {np.ravel(t)[i]:g} s; "
+                raise MotionError(f"external_torque returned {float(e.ravel()[i])!r} at t = {np.ravel(t)[i]:g} s; "
                                   "it must return finite torques [N·m]")
             T = T + e
         elif ext_const:
