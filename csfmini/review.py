@@ -22,7 +22,7 @@ from . import units
 from .duty import DutyCycle
 from .errors import CatalogError
 from .gear import gear, gears
-from .selection import check, select
+from .selection import check, operating_point, select
 from ._display import show as _show
 
 __all__ = ["DesignReview", "PHASES"]
@@ -150,9 +150,7 @@ class DesignReview:
 
     def operating_point(self) -> pd.Series:
         """Efficiency, motor torque and loss of the variant at the ambient temperature (estimated curves)."""
-        from .selection import _operating_point
-
-        return pd.Series(_operating_point(self.report.code, self.duty, self.temperature.value))
+        return pd.Series(operating_point(self.report.code, self.duty, self.temperature.value))
 
     def figure(self):
         """Stiffness curve with the peak torque, lives against the requirement, efficiency vs temperature."""

@@ -26,7 +26,8 @@ from .errors import InvalidInputError, OutOfRangeError
 from .gear import gear as _gear
 from .options import SelectionOptions
 
-__all__ = ["CHECKS", "Check", "DutyBatch", "BatchSelection", "CheckReport", "select", "select_many", "check"]
+__all__ = ["CHECKS", "Check", "DutyBatch", "BatchSelection", "CheckReport", "select", "select_many", "check",
+           "operating_point"]
 
 _CHECK_NAMES = pd.array([c.name for c in CHECKS], dtype="str")
 RANKINGS = ("size", "governing")
@@ -99,15 +100,44 @@ def select(duty: DutyCycle, options: SelectionOptions | None = None, *, rank_by:
     frame.attrs["life_basis"] = {"wave_generator_life": opts.life_basis, "bearing_life": "L10"}
     frame.attrs["options"] = opts
     if opts.ambient_temperature is not None:
-        extra = pd.DataFrame([_operating_point(code, duty, opts.ambient_temperature) for code in frame["code"]])
+        extra = pd.DataFrame([operating_point(code, duty, opts.ambient_temperature) for code in frame["code"]])
         attrs = dict(frame.attrs)
         frame = pd.concat([frame, extra], axis=1)
         frame.attrs.update(attrs)  # pd.concat drops attrs
     return frame
 
 
-def _operating_point(code: str, duty: DutyCycle, temperature: float) -> dict:
-    """Efficiency, motor torque, no-load torque and loss of one variant over the driving phases."""
+def operating_point(code: str, duty: DutyCycle, ambient_temperature: float) -> dict:
+    """Efficiency, motor torque, no-load torque and loss of one variant over a duty's driving phases.
+
+    From the efficiency and no-load running torque curves (an estimate by default): the lowest
+    efficiency of the driving phases with its uncertainty, the peak motor torque, the no-load
+    torque at the highest input speed and the average power loss over the cycle. Where a phase
+    lies outside the curves the numbers are NaN and ``efficiency_note`` says why.
+
+    Parameters
+    ----------
+    code : str
+        A full ordering code.
+    duty : DutyCycle
+        The duty cycle.
+    ambient_temperature : float
+        Ambient temperature [°C].
+
+    Returns
+    -------
+    dict
+        ``efficiency_min``, ``efficiency_uncertainty`` (fractions), ``motor_torque_peak``,
+        ``no_load_torque_at_max_speed`` [N·m], ``power_loss_average`` [W], ``efficiency_source``,
+        ``efficiency_note``.
+
+    Examples
+    --------
+    >>> op = operating_point("CSF-8-100-2XH-F", DutyCycle([2.0, 0.0], [10.0, 0.0], [1.0, 1.0]), 20.0)
+    >>> round(100 * op["efficiency_min"]), op["efficiency_source"]
+    (76, 'estimate')
+    """
+    temperature = float(as_array("ambient_temperature", ambient_temperature, "degC"))
     g = _gear(code)
     driving = (np.abs(duty.speed) > 0) & (duty.duration > 0)
     T, n_in, t = np.abs(duty.torque[driving]), np.abs(duty.speed[driving]) * g.ratio, duty.duration[driving]

@@ -10,6 +10,8 @@ controls and check what the user would see without a browser.
 
 from __future__ import annotations
 
+import html
+
 import ipywidgets as widgets
 import numpy as np
 import pandas as pd
@@ -19,6 +21,7 @@ from ._display import show as _show
 from .digitizer_widget import DigitizerWidget
 from .duty import DutyCycle
 from .gear import MODELS, RATIOS, SIZES, Gear
+from .options import SelectionOptions
 from .selection import select
 from .strainwave import StrainWaveDrawing, strain_wave_geometry
 
@@ -99,21 +102,34 @@ class SelectionExplorer:
     The table holds each phase's output torque, output speed and duration; the sliders scale all
     torques and speeds at once, so a design review can ask "what if the load is 20 % heavier?".
     The chart shows the margin of every applicable check of the best candidate.
+
+    Parameters
+    ----------
+    duty : DutyCycle
+        The duty cycle to start from.
+    options : SelectionOptions, optional
+        The assumptions (default ``SelectionOptions()``); the controls edit its required life,
+        motor speed and models, the rest is kept.
+    chart : bool, optional
+        Draw the margin chart.
+    **overrides
+        Fields of :class:`~csfmini.SelectionOptions`.
     """
 
-    def __init__(self, duty: DutyCycle, *, required_life: float = 7000.0, max_motor_speed: float | None = None,
-                 chart: bool = True):
+    def __init__(self, duty: DutyCycle, options: SelectionOptions | None = None, *, chart: bool = True, **overrides):
         self.base = duty
         self.chart = chart
+        self.options = SelectionOptions.build(options, **overrides)
+        o = self.options
         cell = dict(layout=widgets.Layout(width="150px"), style={"description_width": "55px"})
         self.phase_torque = [widgets.FloatText(value=float(v), description=f"{n[:8]} T", **cell) for n, v in zip(duty.names, duty.torque)]
         self.phase_speed = [widgets.FloatText(value=float(v), description="n", **cell) for v in duty.speed]
         self.phase_duration = [widgets.FloatText(value=float(v), description="t", **cell) for v in duty.duration]
         self.torque_scale = widgets.FloatSlider(value=1.0, min=0.2, max=3.0, step=0.05, description="torque ×")
         self.speed_scale = widgets.FloatSlider(value=1.0, min=0.2, max=3.0, step=0.05, description="speed ×")
-        self.life = widgets.FloatText(value=required_life, description="life [h]")
-        self.motor = widgets.FloatText(value=max_motor_speed or 0.0, description="motor r/min", tooltip="0: no motor limit")
-        self.models = widgets.SelectMultiple(options=list(MODELS), value=list(MODELS), description="models")
+        self.life = widgets.FloatText(value=o.required_life, description="life [h]")
+        self.motor = widgets.FloatText(value=o.max_motor_speed or 0.0, description="motor r/min", tooltip="0: no motor limit")
+        self.models = widgets.SelectMultiple(options=list(MODELS), value=list(o.models or MODELS), description="models")
         self.output = widgets.Output()
         self.chart_output = widgets.Output()
         self.verdict = widgets.HTML()
@@ -139,14 +155,16 @@ class SelectionExplorer:
     def update(self) -> pd.DataFrame | None:
         """Re-run the selection; on bad input keep the last table and show the error."""
         try:
-            self.ranked = select(self.duty, required_life=self.life.value,
-                                 max_motor_speed=self.motor.value or None, models=list(self.models.value) or None)
+            self.ranked = select(self.duty, self.options.replace(
+                required_life=self.life.value, max_motor_speed=self.motor.value or None,
+                models=list(self.models.value) or None))
             self.error = None
         except ValueError as exc:
             self.error = str(exc)
         best = self.best
-        self.verdict.value = (f"<b>error:</b> {self.error}" if self.error else
-                              f"<b>best: {best}</b>" if best else "<b>no variant passes</b>")
+        # user text (phase names in error messages) is escaped: it is shown as HTML
+        self.verdict.value = (f"<b>error:</b> {html.escape(self.error)}" if self.error else
+                              f"<b>best: {html.escape(best)}</b>" if best else "<b>no variant passes</b>")
         if self.ranked is not None and self.error is None:
             _show(self.output, self.summary())
             self.chart_margins = self.margins(str(self.ranked.iloc[0]["code"]))

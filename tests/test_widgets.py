@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import html
+
 import pandas as pd
 import pytest
 
@@ -39,7 +41,7 @@ def test_selection_explorer_updates_verdict_and_table():
     w.torque_scale.value = 1.0
     w.speed_scale.value = 1.0
     w.life.value = -1.0  # bad input: the error is shown, the last table kept
-    assert "required_life must be > 0" in w.verdict.value and w.ranked is not None
+    assert "required_life must be > 0" in html.unescape(w.verdict.value) and w.ranked is not None
     w.life.value = 7000.0
     margins = w.margins("CSF-11-50-1U")
     assert margins["momentary_count"] == pytest.approx(1.0)
@@ -101,4 +103,22 @@ def test_selection_explorer_phase_table_and_margin_chart():
     assert w.duty.torque[0] == 9.0 and w.best == "CSF-11-100-1U"
     assert set(w.chart_margins.index) >= {"average_torque", "peak_torque", "wave_generator_life"}
     w.phase_duration[3].value = -0.4  # a bad cell: the error names the phase and the field
-    assert "phase 4 ('dwell'): duration must be >= 0" in w.verdict.value
+    assert "phase 4 ('dwell'): duration must be >= 0" in html.unescape(w.verdict.value)
+
+
+def test_selection_explorer_escapes_user_text():
+    """A phase named like markup is shown as text, not run as HTML (issue "One engine", defect 14)."""
+    evil = "<img src=x onerror=alert(1)>"
+    duty = csfmini.DutyCycle([1.0, 0.5], [10.0, 10.0], [1.0, 1.0], names=[evil, "run"])
+    w = SelectionExplorer(duty, chart=False)
+    w.phase_duration[0].value = -1.0  # the error message names the phase
+    assert w.error and evil in w.error
+    assert "<img" not in w.verdict.value and "&lt;img src=x onerror=alert(1)&gt;" in w.verdict.value
+
+
+def test_selection_explorer_takes_its_defaults_from_the_options():
+    duty = csfmini.DutyCycle([1.0], [10.0], [1.0])
+    w = SelectionExplorer(duty, csfmini.SelectionOptions(required_life=20000.0, models=("1U",)), chart=False)
+    assert w.life.value == 20000.0 and w.models.value == ("1U",)
+    assert set(w.ranked["model"]) == {"1U"} and (w.ranked["wave_generator_life_limit"] == 20000.0).all()
+    assert SelectionExplorer(duty, chart=False).life.value == csfmini.SelectionOptions().required_life
