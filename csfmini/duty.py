@@ -113,6 +113,17 @@ def _float_array(field: str, value: Any, label) -> np.ndarray:
             raw = raw.to_numpy(dtype=object)
     if isinstance(raw, np.ndarray) and raw.dtype.kind in "fiu":
         return raw.astype(float, copy=False)
+    if isinstance(raw, (list, tuple)):
+        types = set(map(type, raw))
+        if all(_is_real_type(t) for t in types):
+            try:
+                return np.array(raw, dtype=float)
+            except OverflowError:
+                pass
+        elif any(issubclass(t, (list, tuple, np.ndarray)) for t in types):
+            shape = np.shape(np.asarray(raw, dtype=object))
+            raise DutyCycleError(f"{field} must hold one value per phase (one dimension), got a nested sequence "
+                                 f"of shape {shape}; a batch of duty cycles is a csfmini.DutyBatch")
     obj = np.asarray(raw, dtype=object) if not isinstance(raw, np.ndarray) else raw.astype(object)
     flat = obj.reshape(-1)
     if all(_is_real_type(t) for t in set(map(type, flat))):
@@ -576,53 +587,71 @@ class DutyCycle:
         """
         if isinstance(records, (Mapping, str, bytes)) or not isinstance(records, Iterable):
             raise DutyCycleError(f"records must be a list of mappings (one per phase), got {type(records).__name__}")
-        columns: dict[str, list] = {k: [] for k in _PHASE_FIELDS}
-        names: list = []
-        named = False
-        layouts: dict[tuple, tuple] = {}  # the keys of a record -> (field, key) pairs; checked once per layout
-        missing = object()
+        records = records if isinstance(records, list) else list(records)
+        if not records:
+            raise DutyCycleError("the duty cycle is empty: give at least one phase record")
+        columns, names = cls._columns_of_one_layout(records)
+        if columns is None:
+            columns, names = cls._columns_record_by_record(records)
+        named = names is not None
+        if named and set(map(type, names)) != {str}:
+            for j, x in enumerate(names):
+                if x is None or (isinstance(x, float) and math.isnan(x)):
+                    names[j] = f"phase {j + 1}"
+                elif not isinstance(x, (str, numbers.Real)) or isinstance(x, bool):
+                    raise DutyCycleError(f"phase {j + 1}: name must be text, got {x!r}"[:200])
+        if named:
+            if kwargs.get("names") is not None:
+                raise DutyCycleError("names are given both in the phases and as an argument; give them once")
+            kwargs["names"] = names
+        for k in _OPTIONAL:
+            if k in columns and k in kwargs:
+                raise DutyCycleError(f"{k} is given both in the phases and as an argument; give it once")
+        return cls(columns.pop("torque"), columns.pop("speed"), columns.pop("duration"), **columns, **kwargs)
+
+    @classmethod
+    def _columns_of_one_layout(cls, records: list) -> tuple:
+        """Columns when every record is a dict with the same keys (the usual case): one pass per key."""
+        if not all(type(r) is dict for r in records):
+            return None, None
+        layouts = set(map(tuple, records))
+        if len(layouts) != 1:
+            return None, None
+        try:
+            pairs, _, name_key = cls._layout(next(iter(layouts)), 0)
+        except DutyCycleError:
+            return None, None  # the record-by-record pass names the phase
+        columns = {field: [r[key] for r in records] for field, key in pairs}
+        return columns, (None if name_key is None else [r[name_key] for r in records])
+
+    @classmethod
+    def _columns_record_by_record(cls, records: list) -> tuple:
+        """Columns of records of several layouts; each layout is checked once, in record order (linear time)."""
         for i, rec in enumerate(records):
             if not isinstance(rec, Mapping):
                 raise DutyCycleError(f"phase {i + 1}: a phase must be a mapping of fields, got {type(rec).__name__} {rec!r}"[:200])
-            keys = tuple(rec)
-            layout = layouts.get(keys)
-            if layout is None:
-                layout = layouts[keys] = cls._layout(keys, i)
-            pairs, absent, name_key = layout
-            for field, key in pairs:
-                columns[field].append(rec[key])
-            for field in absent:
-                columns[field].append(missing)
-            name = None if name_key is None else rec[name_key]
-            if name is None or (isinstance(name, float) and math.isnan(name)):
-                names.append(f"phase {i + 1}")
-            else:
-                names.append(name)
-                named = True
-        n = len(names)
-        if n == 0:
-            raise DutyCycleError("the duty cycle is empty: give at least one phase record")
-        with_field = {field for pairs, _, _ in layouts.values() for field, _ in pairs}
-        without_field = {field for _, absent, _ in layouts.values() for field in absent}
-        given = {}
-        for field in _OPTIONAL:
-            if field in with_field and field in without_field:
-                j = next(j for j, v in enumerate(columns[field]) if v is missing)
+        first: dict[tuple, int] = {}
+        for i, keys in enumerate(map(tuple, records)):
+            first.setdefault(keys, i)
+        layouts = [cls._layout(keys, i) for keys, i in sorted(first.items(), key=lambda item: item[1])]
+        missing = object()
+        columns: dict[str, list] = {}
+        for field in _PHASE_FIELDS:
+            keys = sorted({key for pairs, _, _ in layouts for f, key in pairs if f == field})
+            if not keys:
+                continue
+            if len(keys) == 1:
+                key = keys[0]
+                column = [r.get(key, missing) for r in records]
+            else:  # the field under its name and its CSV name (never both in one record: _layout)
+                a, b = keys
+                column = [r[a] if a in r else r.get(b, missing) for r in records]
+            if field in _OPTIONAL and any(field in absent for _, absent, _ in layouts):
+                j = next(j for j, v in enumerate(column) if v is missing)
                 raise DutyCycleError(f"phase {j + 1}: field {field!r} is missing (other phases give it)")
-            if field in with_field:
-                given[field] = columns[field]
-        if named:
-            for j, x in enumerate(names):
-                if not isinstance(x, (str, numbers.Real)) or isinstance(x, bool):
-                    raise DutyCycleError(f"phase {j + 1}: name must be text, got {x!r}"[:200])
-        if named and kwargs.get("names") is not None:
-            raise DutyCycleError("names are given both in the phases and as an argument; give them once")
-        if named:
-            kwargs["names"] = names
-        for k in given:
-            if k in kwargs:
-                raise DutyCycleError(f"{k} is given both in the phases and as an argument; give it once")
-        return cls(columns["torque"], columns["speed"], columns["duration"], **given, **kwargs)
+            columns[field] = column
+        named = any(name_key is not None for _, _, name_key in layouts)
+        return columns, ([r.get("name") for r in records] if named else None)
 
     @staticmethod
     def _layout(keys: tuple, i: int) -> tuple:

@@ -538,6 +538,6 @@ def magnitude(value: Any, unit: str, name: str | None = None) -> Any:
         raise KeyError(f"unit {unit!r} is not one csfmini converts to; valid: {', '.join(_PINT_UNITS)}")
     if _is_quantity(value):
         return _convert(value, unit, name)
-    if isinstance(value, (list, tuple)) and any(_is_quantity(v) for v in value):
+    if isinstance(value, (list, tuple)) and any(hasattr(t, "_REGISTRY") for t in set(map(type, value))):
         return [_convert(v, unit, name) if _is_quantity(v) else v for v in value]
     return value
