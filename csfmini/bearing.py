@@ -210,8 +210,8 @@ def dynamic_equivalent_load(radial_load, axial_load, radial_arm, axial_arm, offs
     """Dynamic equivalent radial load on the output bearing (equation 14, list 2).
 
     Pc = X · (Frav + 2 (Frav (Lr + R) + Faav La) / dp) + Y · Faav, with X, Y from
-    :func:`load_coefficients`. (The text's equation 14 is garbled; data/DERIVATIONS.md gives
-    the reading.)
+    :func:`load_coefficients`. (The text's equation 14 is garbled; the reading is in
+    ``data/DERIVATIONS.md#equation-14-dynamic-equivalent-radial-load``.)
 
     Parameters
     ----------

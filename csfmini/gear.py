@@ -173,7 +173,7 @@ class Gear:
     # -- Table 2 ----------------------------------------------------------------------------
     @property
     def rated_torque(self) -> float:
-        """Rated torque Tr at 2000 r/min input [N·m] (Table 2)."""
+        """Rated torque Tr at 2000 r/min input [N·m] (Table 2; catalog lines 131, 157)."""
         return self._value("rated_torque")
 
     @property
@@ -190,8 +190,8 @@ class Gear:
     def momentary_torque_limit(self) -> float:
         """Limit for momentary peak torque (collision, emergency stop) [N·m] (Table 2).
 
-        Momentary peaks must never occur in the normal operating cycle (catalog p. 07); their
-        allowable number is equation 8.
+        Collisions and emergency stops only: momentary peaks must never occur in the normal
+        operating cycle (catalog line 169); their allowable number is equation 8.
         """
         return self._value("momentary_torque_limit")
 
@@ -214,7 +214,7 @@ class Gear:
     # -- strength -----------------------------------------------------------------------------
     @property
     def ratcheting_torque(self) -> float:
-        """Ratcheting torque [N·m] (Table 3); once ratcheting has occurred it may fall (p. 08)."""
+        """Ratcheting torque [N·m] (Table 3); once ratcheting has occurred it may fall (catalog line 195)."""
         return self._value("ratcheting_torque")
 
     @property
@@ -248,18 +248,18 @@ class Gear:
 
     @property
     def stiffness(self) -> Stiffness:
-        """Three-segment torsional stiffness for this model and ratio (Tables 14-16); typical values."""
+        """Three-segment torsional stiffness for this model and ratio (Tables 14-16): typical values, input locked (line 670)."""
         self._need("the torsional stiffness", full=True)
         return Stiffness(**{k: self._value(k) for k in ("T1", "T2", "K1", "K2", "K3")})
 
     @property
     def hysteresis(self) -> float:
-        """Hysteresis loss, torque 0 to ± rated [rad] (Table 17); a typical value."""
+        """Hysteresis loss, torque 0 to ± rated, input locked [rad] (Table 17): a typical value (line 739)."""
         return self._value("hysteresis")
 
     @property
     def backlash(self) -> float:
-        """Maximum backlash from the Oldham coupling [rad] (Table 18, maximum values; sizes 8, 11, 14 only)."""
+        """Backlash of the Oldham coupling [rad] (Table 18): a maximum value; the gear itself has none (lines 763, 781); sizes 8, 11, 14 only."""
         value = self._value("backlash")
         if np.isnan(value):
             raise CatalogError(
@@ -269,19 +269,20 @@ class Gear:
 
     @property
     def positioning_accuracy(self) -> float:
-        """Positioning accuracy over one output revolution [rad] (catalog p. 19, equation 18)."""
+        """Positioning accuracy over one output revolution without reversing [rad] (catalog p. 19, equation 18; line 636)."""
         return self._value("positioning_accuracy")
 
     @property
     def starting_torque(self) -> float:
-        """Starting torque at the input, maximum at 20 °C [N·m] (typical 1/2 to 1/3 of it)."""
+        """Starting torque at the input [N·m]: a maximum at 20 °C; typical values are about 1/2 to 1/3 of it (line 622)."""
         return self._value("starting_torque")
 
     @property
     def backdriving_torque(self) -> float:
         """Backdriving torque at the output, maximum at 20 °C [N·m].
 
-        Not a holding torque; it varies with the conditions: use it as a reference (catalog p. 19).
+        A reference value that varies with the conditions (line 644); never a holding torque: use a
+        failsafe brake to hold a load (line 640).
         """
         return self._value("backdriving_torque")
 

@@ -177,7 +177,7 @@ def momentary_torque_count(input_speed, duration):
     N = 1.0e4 / (2 · (n / 60) · t): the flexspline may see 1e4 such load reversals of its teeth
     (two per input revolution) over its life; the catalog's selection procedure allows at most
     1.0e4 events however short they are, so N = min(1e4, equation 8). (The text drops the /60;
-    data/DERIVATIONS.md gives the reading.)
+    ``data/DERIVATIONS.md#equation-8-allowable-momentary-peaks`` gives the reading.)
 
     Parameters
     ----------

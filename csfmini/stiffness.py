@@ -1,7 +1,8 @@
 """Torsion angle of the three-segment stiffness model, its inverse, and lost motion (p. 20-21).
 
 The catalog approximates the torque-windup curve by three lines of slope K1 (0 to T1), K2 (T1 to
-T2) and K3 (above T2). Its printed formulas have typos; the intended model (data/DERIVATIONS.md) is
+T2) and K3 (above T2). Its printed formulas have typos; the intended model
+(``data/DERIVATIONS.md#torsion-angle-three-segment-model``) is
 
 - T <= T1: θ = T / K1
 - T1 < T <= T2: θ = T1/K1 + (T - T1)/K2

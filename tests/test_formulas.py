@@ -120,7 +120,7 @@ CONFIGS = [
 @pytest.mark.parametrize("fixed, inp, out, expected", CONFIGS, ids=[f"{c[0]}-fixed:{c[1]}->{c[2]}" for c in CONFIGS])
 @pytest.mark.parametrize("R", [30, 50, 80, 100])
 def test_every_driving_configuration(fixed, inp, out, expected, R):
-    """The catalog's driving configurations (NOTES.md), signed: negative is opposite direction."""
+    """The catalog's driving configurations (data/DERIVATIONS.md#driving-configurations), signed: negative is opposite direction."""
     assert csfmini.speed_ratio(R, fixed, inp, out) == pytest.approx(expected(R), rel=1e-12)
     # the reverse drive of the same arrangement is its reciprocal
     assert csfmini.speed_ratio(R, fixed, out, inp) == pytest.approx(1 / expected(R), rel=1e-12)
