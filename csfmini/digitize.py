@@ -34,7 +34,7 @@ from .errors import InvalidInputError
 __all__ = [
     "DigitizeError", "ImageError", "CalibrationError", "ColorNotFoundError", "AmbiguousCurveError", "RecordError",
     "PdfError", "NoChartError", "MappingError", "TraceWarning",
-    "MAX_IMAGE_PIXELS", "IMAGE_FORMATS", "CURVE_COLUMNS",
+    "MAX_IMAGE_PIXELS", "IMAGE_FORMATS", "CURVE_COLUMNS", "curve_file_columns", "write_curve_file",
     "load_image", "parse_color", "Calibration", "trace_color", "find_curves", "Digitization", "synthetic_figure",
     "synthetic_functions", "coverage", "grid_lines", "remove_grid", "remove_text", "line_width", "trace_curve",
     "trace_curves", "pdf_figures", "render_pdf_page",
@@ -654,6 +654,93 @@ CURVE_COLUMNS = {
 }
 
 
+def curve_file_columns(curve: str) -> list[str]:
+    """The column order of a ``data/curves`` file: parameters, x, y, uncertainty, source.
+
+    Parameters
+    ----------
+    curve : str
+        One of ``efficiency``, ``no_load_running_torque``, ``efficiency_compensation``,
+        ``input_shaft_load_1U``.
+
+    Examples
+    --------
+    >>> curve_file_columns("no_load_running_torque")
+    ['size', 'input_speed_rpm', 'ambient_temperature_C', 'no_load_running_torque_Ncm', 'uncertainty_Ncm', 'source']
+    """
+    choice("curve", curve, tuple(CURVE_COLUMNS))
+    c = CURVE_COLUMNS[curve]
+    return [*c["parameters"], c["x"], c["y"], c["uncertainty"], "source"]
+
+
+def write_curve_file(folder, curve: str, frame: pd.DataFrame, entry: dict, *, columns=None, overwrite: bool = False,
+                     digits: int = 6, note: str = "digitized") -> Path:
+    """Write ``<folder>/<curve>.csv`` in the ``data/curves`` format and its ``provenance.json`` entry.
+
+    Everything is checked before anything is written: the columns, an existing curve file (kept
+    unless ``overwrite``), a readable ``provenance.json``, an entry that is valid JSON.
+
+    Parameters
+    ----------
+    folder : path
+        The curve data folder (what ``CSFMINI_DATA`` points at).
+    curve : str
+        The curve file's name, e.g. ``"efficiency"``.
+    frame : pandas.DataFrame
+        The rows, with at least the file's columns.
+    entry : dict
+        The provenance entry; ``file``, ``points``, ``date`` and the shipped entries' keys are added.
+    columns : list of str, optional
+        Column order (default :func:`curve_file_columns`).
+    overwrite : bool
+        Replace an existing curve file and its entry.
+    digits : int
+        Significant digits written.
+    note : str
+        Where the data came from, for the file's ``# source:`` line.
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> f = pd.DataFrame({"torque_ratio": [0.2, 1.0], "compensation_coefficient": [0.8, 1.0], "uncertainty": 0.01, "source": "digitized"})
+    >>> write_curve_file(tempfile.mkdtemp(), "efficiency_compensation", f, {"figure": "Figure 9"}).name
+    'efficiency_compensation.csv'
+    """
+    from .curves import CURVE_NAMES
+
+    choice("curve", curve, CURVE_NAMES)
+    folder = Path(folder)
+    if folder.exists() and not folder.is_dir():
+        raise DigitizeError(f"folder {str(folder)!r} is a file, not a folder")
+    order = list(columns) if columns else curve_file_columns(curve)
+    missing = [c for c in order if c not in frame.columns]
+    if missing:
+        raise DigitizeError(f"{curve}.csv needs the column(s) {missing}; give them in parameters or uncertainty")
+    values = frame[order].select_dtypes("number").to_numpy(float)
+    if not np.isfinite(values).all():
+        raise DigitizeError(f"{curve}.csv: the rows hold NaN or infinite numbers; every value must be finite")
+    path = folder / f"{curve}.csv"
+    if path.exists() and not overwrite:
+        raise DigitizeError(f"{str(path)!r} exists; pass overwrite=True to replace it")
+    prov_path = folder / "provenance.json"
+    prov = {}
+    if prov_path.exists():
+        prov = _loads(prov_path.read_text(encoding="utf-8"), str(prov_path))
+        if not isinstance(prov, dict):
+            raise RecordError(f"{str(prov_path)!r} must hold a JSON object (curve name -> provenance); fix or remove it")
+    entry = dict(entry)
+    for key in ("figure", "page", "x", "y", "parameter", "conditions", "anchors", "method", "uncertainty"):
+        entry.setdefault(key, "")
+    entry.update(file=path.name, source="digitized", points=int(len(frame)), date=datetime.date.today().isoformat())
+    prov[curve] = entry
+    prov_text = _dumps(prov)  # fails here, before any file is written, if something cannot be JSON
+    body = frame[order].to_csv(index=False, float_format=f"%.{int(digits)}g", lineterminator="\n")
+    folder.mkdir(parents=True, exist_ok=True)
+    path.write_text(f"# curve: {curve}\n# source: {note}; see provenance.json\n" + body, encoding="utf-8")
+    prov_path.write_text(prov_text + "\n", encoding="utf-8")
+    return path
+
+
 @dataclass
 class Digitization:
     """A digitized figure: the image (or PDF), its calibration, the settings and every dataset.
@@ -873,39 +960,14 @@ class Digitization:
         digits : int
             Significant digits written.
         """
-        from .curves import CURVE_NAMES, curve_data
-
-        choice("curve", curve, CURVE_NAMES)
-        folder = Path(folder)
-        if folder.exists() and not folder.is_dir():
-            raise DigitizeError(f"folder {str(folder)!r} is a file, not a folder")
         frame = self.to_frame(x, y, parameters, uncertainty)
-        order = columns or [c for c in curve_data(curve, data_dir=folder / "__default__").columns]
-        missing = [c for c in order if c not in frame.columns]
-        if missing:
-            raise DigitizeError(f"{curve}.csv needs the column(s) {missing}; give them in parameters or uncertainty")
-        path = folder / f"{curve}.csv"
-        if path.exists() and not overwrite:
-            raise DigitizeError(f"{str(path)!r} exists; pass overwrite=True to replace it")
-        prov_path = folder / "provenance.json"
-        prov = {}
-        if prov_path.exists():
-            prov = _loads(prov_path.read_text(encoding="utf-8"), f"{prov_path}")
-            if not isinstance(prov, dict):
-                raise RecordError(f"{str(prov_path)!r} must hold a JSON object (curve name -> provenance); fix or remove it")
         entry = self.provenance()
-        entry.update(file=path.name, x=x, y=y, points=int(len(frame)), date=datetime.date.today().isoformat())
+        entry.update(x=x, y=y, parameter=", ".join(k for k in frame.columns if k not in (x, y, "source")
+                                                    and k not in (uncertainty or {})))
         if uncertainty:
-            entry.setdefault("uncertainty", {k: ("per point" if callable(u) else u) for k, u in uncertainty.items()})
-        prov[curve] = entry
-        prov_text = _dumps(prov)  # fails here, before any file is written, if something cannot be JSON
-        body = frame[order].to_csv(index=False, float_format=f"%.{int(digits)}g", lineterminator="\n")
-        folder.mkdir(parents=True, exist_ok=True)
-        where = self.image or "a figure"
-        path.write_text(f"# curve: {curve}\n# source: digitized from {where} (sha256 {self.sha256[:16] or 'none'}...); "
-                        f"see provenance.json\n" + body, encoding="utf-8")
-        prov_path.write_text(prov_text + "\n", encoding="utf-8")
-        return path
+            entry["uncertainty"] = {k: ("per point" if callable(u) else u) for k, u in uncertainty.items()}
+        return write_curve_file(folder, curve, frame, entry, columns=columns, overwrite=overwrite, digits=digits,
+                                note=f"digitized from {self.image or 'a figure'} (sha256 {self.sha256[:16] or 'none'}...)")
 
     def provenance(self) -> dict:
         """The provenance entry of the exported curve: file and SHA-256, calibration and its

@@ -678,5 +678,7 @@ def synthetic_pdf(path, *, kind: str = "efficiency", charts: tuple = None, size:
             ax.set_title(f"SYNTHETIC {'no-load running torque' if log else 'efficiency'} chart, CSF-8-100 style (not catalog data)", fontsize=8)
             truth["functions"].append(fs)
             truth["names"].append(names)
+        fig.text(0.5, 0.995, "SYNTHETIC catalog-like page drawn by csfmini (not a Harmonic Drive catalog page)",
+                 ha="center", va="top", fontsize=7)
         fig.savefig(path, format="pdf", metadata={"Title": "SYNTHETIC catalog-like page (csfmini)", "CreationDate": None})
     return truth
