@@ -41,7 +41,7 @@ import numpy as np
 import pandas as pd
 
 from . import efficiency as _efficiency
-from ._validate import as_array, result
+from ._validate import as_array, in_range, result
 from .catalog import table
 from .errors import InvalidInputError, OutOfRangeError
 from .variants import FAMILY, RATIOS, SIZES, check_variant
@@ -120,49 +120,80 @@ def _variant_array(name: str, value, unit: str, V: int, sign: str = "any") -> np
     return np.broadcast_to(arr, (V,))
 
 
-def _speed_range(data_dir) -> tuple[float, float]:
-    return tuple(float(x) for x in _efficiency.curve_ranges(data_dir)["input_speed"])
+_CURVES: dict = {}
+
+
+def _curves(data_dir):
+    """The curve set, its ranges and Ke's lowest α, worked out once per curve set (the set is
+    rebuilt by the efficiency module when a file changes)."""
+    cs = _efficiency.curve_set(data_dir)
+    hit = _CURVES.get(id(cs))
+    if hit is None or hit[0] is not cs:
+        if len(_CURVES) > 8:
+            _CURVES.clear()
+        hit = _CURVES[id(cs)] = (cs, _efficiency.curve_ranges(data_dir), float(cs.ke.domain[0]), {})
+    return hit[:3]
+
+
+def _variant_rows(cs, size: tuple, ratio: tuple) -> np.ndarray:
+    rows = _CURVES[id(cs)][3]
+    key = (size, ratio)
+    if key not in rows:
+        rows[key] = np.array([cs.variant(int(s), int(r)) for s, r in zip(size, ratio)])
+    return rows[key]
 
 
 def _gear_input_torque(size, ratio, torque, input_speed, efficiency, ambient_temperature, data_dir):
-    """|T_out| -> gear input torque (nominal, pessimistic) [N·m] of shape (V, P), and notes per variant."""
+    """|T_out| -> gear input torque (nominal, pessimistic) [N·m] of shape (V, P), and a note per variant.
+
+    With the curves: input speeds below their range are taken at its lowest speed and output
+    torques below the Ke curve's range (α < α_min) at α_min·Tr, both conservative (the input
+    torque falls with speed and rises with load); input speeds above the range give NaN.
+    """
     V, P = len(size), len(torque)
     R = ratio.astype(float)[:, None]
-    T = np.abs(torque)[None, :]
+    T = np.abs(torque)
     if efficiency is not None:
-        out = np.broadcast_to(T / (R * efficiency), (V, P))
+        out = np.broadcast_to(T[None, :] / (R * efficiency), (V, P))
         return out, out, [f"fixed efficiency {efficiency:g}, no no-load running torque"] * V
-    lo, hi = _speed_range(data_dir)
+    cs, ranges, a_min = _curves(data_dir)
+    lo, hi = ranges["input_speed"]
+    temp = as_array("ambient_temperature", ambient_temperature, "degC")
+    if temp.ndim != 0:
+        raise InvalidInputError(f"ambient_temperature must be one number [°C], got an array of shape {temp.shape}")
+    temp = float(in_range("ambient_temperature", temp, "°C", *ranges["ambient_temperature"]))
+    v = _variant_rows(cs, tuple(size.tolist()), tuple(ratio.tolist()))
+    floor = a_min * cs.rated_torque.take(v)[:, None]
+    T2 = np.broadcast_to(T[None, :], (V, P))
+    light = (T2 > 0) & (T2 < floor)
+    Tq = np.where(light, floor, T2)
     n = np.abs(input_speed)
-    above = n > hi
-    nominal = np.empty((V, P))
-    pessimistic = np.empty((V, P))
-    notes = [""] * V
-    pairs: dict[tuple[int, int], list[int]] = {}
-    for v in range(V):
-        pairs.setdefault((int(size[v]), int(ratio[v])), []).append(v)
-    for (s, r), rows in pairs.items():
-        rows = np.asarray(rows)
-        # rows of one (size, ratio) share the input speeds; evaluate once, the values above the
-        # curves are replaced by NaN below (never clamped into a number)
-        speeds = np.where(above[rows[0]], hi, n[rows[0]])
-        kw = dict(low_speed="conservative", data_dir=data_dir)
-        nom = np.asarray(_efficiency.input_torque(s, r, np.abs(torque), speeds, ambient_temperature, **kw))
-        pes = np.asarray(_efficiency.input_torque(s, r, np.abs(torque), speeds, ambient_temperature,
-                                                  pessimistic=True, **kw))
-        nominal[rows] = nom
-        pessimistic[rows] = pes
+    above, below = n > hi, n < lo
+    nq = np.clip(n, lo, hi)  # the points above are set to NaN below: never a clamped number
+    vv = np.broadcast_to(v[:, None], (V, P))
+    tq = np.full((V, P), temp)
+    nominal = _efficiency._input_torque_kernel(cs, vv, Tq, nq, tq, False)
+    pessimistic = _efficiency._input_torque_kernel(cs, vv, Tq, nq, tq, True)
     nominal[above] = np.nan
     pessimistic[above] = np.nan
-    for v in range(V):
-        parts = ["efficiency and no-load torque from the estimated curves at the phases' average input speeds; "
-                 "pessimistic: efficiency - u, no-load torque + u"]
-        if above[v].any():
-            parts.append(f"input speed {n[v][above[v]].max():.0f} r/min is above the curves' {hi:g} r/min: "
-                         "motor torque unavailable (NaN)")
-        if (n[v] < lo).any():
-            parts.append(f"input speeds below {lo:g} r/min are taken at {lo:g} r/min (conservative)")
-        notes[v] = "; ".join(parts)
+    source = cs.efficiency_source()
+    flags = np.column_stack([above.any(axis=1), below.any(axis=1), light.any(axis=1)])
+    top = np.where(above, n, 0.0).max(axis=1)
+    notes, made = [], {}
+    for k in range(V):
+        key = (*flags[k].tolist(), float(top[k]))
+        if key not in made:
+            parts = [f"efficiency and no-load torque from the curves ({source}) at the phases' average input speeds; "
+                     "pessimistic: efficiency - u, no-load torque + u"]
+            if key[0]:
+                parts.append(f"input speed {key[3]:.0f} r/min is above the curves' {hi:g} r/min: "
+                             "motor torque unavailable (NaN)")
+            if key[1]:
+                parts.append(f"input speeds below {lo:g} r/min taken at {lo:g} r/min (conservative)")
+            if key[2]:
+                parts.append(f"output torques below {a_min:g} x rated torque taken at {a_min:g} x rated (conservative)")
+            made[key] = "; ".join(parts)
+        notes.append(made[key])
     return nominal, pessimistic, notes
 
 
@@ -213,6 +244,12 @@ def _phases(torque, speed, duration, acceleration):
     if t.sum() <= 0:
         raise InvalidInputError("the phases last 0 s: the sum of duration must be > 0 [s]")
     return T, n, t, a
+
+
+@functools.lru_cache(maxsize=64)
+def _check_variants(size: tuple, ratio: tuple) -> None:
+    for s, r in set(zip(size, ratio)):
+        check_variant(s, r)
 
 
 def motor_figures(size, ratio, gear_inertia, torque, speed, duration, acceleration, *, motor_inertia=0.0,
@@ -269,8 +306,7 @@ def motor_figures(size, ratio, gear_inertia, torque, speed, duration, accelerati
     J = _variant_array("gear_inertia", gear_inertia, "kg*m^2", V, "nonnegative")
     Jm = _variant_array("motor_inertia", motor_inertia, "kg*m^2", V, "nonnegative")
     eta = _validated_efficiency(efficiency)
-    for s, r in {(int(s), int(r)) for s, r in zip(size, ratio)}:
-        check_variant(s, r)
+    _check_variants(tuple(size.tolist()), tuple(ratio.tolist()))
     _, Tm, Tm_p, peak_speed, notes = _kernel(size, ratio, J, T, n, t, a, Jm, eta, ambient_temperature, data_dir)
     out: dict[str, Any] = _figures(Tm, Tm_p, peak_speed, t)
     if acceleration is None:
