@@ -32,6 +32,7 @@ import pandas as pd
 
 from .errors import DutyCycleError, InvalidInputError
 from .life import average_load_torque, average_output_speed
+from .motion import MotionProfile, brake_stop, phases_from_motion
 from .units import magnitude
 
 __all__ = ["DutyCycle", "Momentary", "Oscillation"]
@@ -236,7 +237,7 @@ class Momentary:
 
     @classmethod
     def from_brake(cls, brake_torque, speed, load_inertia, *, occurrences=None, friction_torque=0.0,
-                   radial_load=None, axial_load=None) -> "Momentary":
+                   reflected_inertia=0.0, radial_load=None, axial_load=None) -> "Momentary":
         """The momentary event of a stop from full speed on a brake (an emergency stop).
 
         The torque, the speed before the stop and its duration come from
@@ -253,7 +254,11 @@ class Momentary:
         occurrences : float, optional
             Expected number of emergency stops over the life.
         friction_torque : float, optional
-            Friction torque that helps the brake [N·m], >= 0.
+            The load's friction torque, which helps the brake [N·m], >= 0.
+        reflected_inertia : float, optional
+            Input-side inertia referred to the output, R²·(J_motor + J_gear) [kg·m²], >= 0: the
+            brake stops it directly, so it lowers the gear's torque (0, the default, is
+            conservative).
         radial_load, axial_load : float, optional
             Bearing loads during the stop [N].
 
@@ -263,12 +268,18 @@ class Momentary:
 
         Examples
         --------
-        >>> m = Momentary.from_brake(5.0, 60.0, 0.01, occurrences=1000)  # doctest: +SKIP
-        """
-        from .motion import brake_stop  # H-motion's module; see DutyCycle.from_motion
+        0.5 N·m stops 0.01 kg·m² from 60 r/min (6.283 rad/s) at α = 50 rad/s², in 0.126 s:
 
-        torque, stop_speed, duration = brake_stop(brake_torque, speed, load_inertia, friction_torque=friction_torque)
-        return cls(float(torque), float(stop_speed), float(duration), occurrences, radial_load, axial_load)
+        >>> m = Momentary.from_brake(0.5, 60.0, 0.01, occurrences=1000)
+        >>> m.torque, m.speed, round(m.duration, 4), m.occurrences
+        (-0.5, 60.0, 0.1257, 1000.0)
+        """
+        torque, stop_speed, duration = brake_stop(brake_torque, speed, load_inertia, friction_torque=friction_torque,
+                                                  reflected_inertia=reflected_inertia)
+        if np.ndim(torque):
+            raise DutyCycleError(f"a momentary event is one stop: brake_torque, speed and load_inertia must be single "
+                                 f"numbers, got shape {np.shape(torque)}")
+        return cls(torque, stop_speed, duration, occurrences, radial_load, axial_load)
 
 
 @dataclass(frozen=True)
@@ -882,8 +893,6 @@ class DutyCycle:
             if not isinstance(motion["return_move"], bool):
                 raise DutyCycleError(f"[motion]: return_move must be true or false, got {motion['return_move']!r}")
             move["return_move"] = motion["return_move"]
-        from .motion import MotionProfile  # H-motion's module; see from_motion
-
         try:
             profile = MotionProfile.point_to_point(math.radians(num("angle_deg", "degrees", "deg")),
                                                    num("move_time", "s", "s", "positive"), **move)
@@ -958,8 +967,6 @@ class DutyCycle:
         -------
         DutyCycle
         """
-        from .motion import phases_from_motion  # H-motion's module (formula layer)
-
         ph = phases_from_motion(profile, load_inertia, friction_torque=friction_torque, viscous_friction=viscous_friction,
                                 gravity_torque=gravity_torque, gravity_angle=gravity_angle,
                                 external_torque=external_torque)
