@@ -17,6 +17,8 @@ turn moves the flexspline back by Zc − Zf = 2 teeth, i = Zf / (Zc − Zf) = R.
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 
 from ._display import show as _show
@@ -34,6 +36,12 @@ PRESSURE_ANGLE = np.radians(20.0)  #: flank angle of the drawn (straight-flank) 
 #: engaged at all times" (p. 02)
 ENGAGED_DEPTH = 0.7
 BALLS = 15  #: balls drawn in the wave generator bearing
+
+# matplotlib's player loads Font Awesome from a CDN for its button icons; the animation must work
+# offline (docs site, notebook), so the link goes and the icons become plain characters
+_PLAYER_ICONS = {"fa fa-minus": "−", "fa fa-fast-backward": "⇤", "fa fa-step-backward": "‹",
+                 "fa fa-play fa-flip-horizontal": "◀", "fa fa-pause": "‖", "fa fa-play": "▶",
+                 "fa fa-step-forward": "›", "fa fa-fast-forward": "⇥", "fa fa-plus": "+"}
 
 
 def _tooth(center: np.ndarray, normal: np.ndarray, m: float, inward: bool) -> np.ndarray:
@@ -266,8 +274,8 @@ def strain_wave_animation(ratio=30, *, frames=36, turns=1.0, fixed="circular_spl
     Examples
     --------
     >>> html = strain_wave_animation(30, frames=2, dpi=20, zooms=False)
-    >>> html.count("frames[") >= 2
-    True
+    >>> html.count("frames[") >= 2, "https://" in html
+    (True, False)
     """
     import matplotlib.pyplot as plt
     from matplotlib.animation import FuncAnimation
@@ -307,6 +315,15 @@ def strain_wave_animation(ratio=30, *, frames=36, turns=1.0, fixed="circular_spl
             html = anim.to_jshtml(fps=8, default_mode="loop")
     finally:
         plt.close(fig)
+    return _offline_player(html)
+
+
+def _offline_player(html: str) -> str:
+    html = re.sub(r'<link rel="stylesheet"\s+href="https?://[^"]*font-awesome[^"]*">', "", html)
+    for cls, char in _PLAYER_ICONS.items():
+        html = html.replace(f'<i class="{cls}"></i>', char)
+    if re.search(r'(?:href|src)="(?:https?:)?//', html):
+        raise RuntimeError("the animation's HTML still loads something from outside")  # matplotlib changed its template
     return html
 
 

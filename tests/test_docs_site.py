@@ -155,6 +155,21 @@ def test_selection_notebook_page_shows_its_figure(site, tmp_path):
 
 @built
 @pytest.mark.slow
+def test_strain_wave_animation_plays_without_a_kernel(site, tmp_path):
+    url, page, outside = site
+    page.goto(f"{url}/notebooks/07_strain_wave_principle.html")
+    frame = page.locator("img[id^='_anim_img']").first
+    frame.wait_for()
+    assert all(w > 0 for w in _images_loaded(page))
+    first = frame.get_attribute("src")
+    page.locator("button[title='Next frame']").first.click()
+    page.wait_for_function("([el, src]) => el.src !== src", arg=[frame.element_handle(), first])
+    page.screenshot(path=str(screenshot_dir(tmp_path) / "docs_strain_wave.png"))
+    assert outside == []
+
+
+@built
+@pytest.mark.slow
 def test_data_and_provenance_pages(site):
     url, page, outside = site
     page.goto(f"{url}/data.html")

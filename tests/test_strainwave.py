@@ -115,5 +115,6 @@ def test_draw_and_animate():
     assert len(ax.collections) >= 3 and ax.get_legend() is not None
     html = strain_wave_animation(30, frames=3, dpi=20, zooms=False)
     assert html.count("frames[") >= 3 and "<script" in html
+    assert "https://" not in html and "font-awesome" not in html  # plays offline
     with pytest.raises(InvalidInputError, match="fixed"):
         strain_wave_animation(30, fixed="wave_generator")
