@@ -11,6 +11,7 @@ import warnings
 import numpy as np
 
 from ._validate import as_array, broadcast, in_range, result
+from .catalog import table
 from .life import _finite_sum, _phases
 
 __all__ = [
@@ -20,8 +21,25 @@ __all__ = [
 ]
 
 LIFE_EXPONENT = 10.0 / 3.0  #: exponent of equations 10, 11, 13 and 16
-XY_THRESHOLD = 1.5  #: list 2: Faav / (Frav + 2 (Frav (Lr + R) + Faav La) / dp)
-LOAD_FACTOR_RANGE = (1.0, 3.0)  #: list 3: fw from steady operation (1) to impact and vibration (3)
+
+
+def _list2() -> tuple[float, tuple[float, float], tuple[float, float]]:
+    """List 2 (``load_coefficients_XY.csv``): the threshold of Faav / (Frav + 2 (Frav (Lr + R) + Faav La) / dp)
+    and (X, Y) at or below it and above it."""
+    t = table("load_coefficients_XY").sort_values("criterion_upper_inclusive")
+    below, above = t.iloc[0], t.iloc[1]
+    return (float(below["criterion_upper_inclusive"]), (float(below["X"]), float(below["Y"])),
+            (float(above["X"]), float(above["Y"])))
+
+
+def _list3() -> tuple[float, float]:
+    """List 3 (``load_factor.csv``): the range of the load factor fw, steady operation to impact."""
+    t = table("load_factor")
+    return float(t["fw_min"].min()), float(t["fw_max"].max())
+
+
+XY_THRESHOLD, _XY_RADIAL, _XY_AXIAL = _list2()  #: list 2
+LOAD_FACTOR_RANGE = _list3()  #: list 3: fw from steady operation (1) to impact and vibration (3)
 
 
 FRETTING_HALF_ANGLE = 5.0  #: [degrees] below this oscillation angle fretting corrosion may occur (p. 14)
@@ -201,8 +219,8 @@ def _xy(Frav, Faav, Lr, La, R, dp):
     base = _equivalent_radial(Frav, Faav, Lr, La, R, dp)
     # q = Faav / base without dividing by zero: q > 1.5 <=> Faav > 1.5 base (base >= 0)
     axial_dominant = Faav > XY_THRESHOLD * base
-    X = np.where(axial_dominant, 0.67, 1.0)
-    Y = np.where(axial_dominant, 0.67, 0.45)
+    X = np.where(axial_dominant, _XY_AXIAL[0], _XY_RADIAL[0])
+    Y = np.where(axial_dominant, _XY_AXIAL[1], _XY_RADIAL[1])
     return X, Y, base
 
 

@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from ._validate import as_array, choice, in_range
+from .bearing import LOAD_FACTOR_RANGE
 from .catalog import table
 from .errors import InvalidInputError
 from .variants import MODELS
@@ -29,7 +30,6 @@ from .variants import MODELS
 __all__ = ["SelectionOptions", "LIFE_BASES", "static_safety_limit"]
 
 LIFE_BASES = ("L10", "L50")
-LOAD_FACTOR_RANGE = (1.0, 3.0)  #: list 3: fw from steady operation (1) to impact and vibration (3)
 
 
 def _scalar(name: str, value: Any, unit: str, sign: str) -> float:
