@@ -712,12 +712,10 @@ def phases_from_motion(profile: MotionProfile, load_inertia, *, friction_torque=
     with np.errstate(invalid="ignore", divide="ignore"):
         cube_mean = np.sign(mean) * np.cbrt(cube / Wg)
     Tg = np.where(Wg > 0, cube_mean, mean)
-    groups_of_piece = np.bincount(ids[first].astype(int), minlength=len(pieces))
-    seen = np.zeros(len(pieces), dtype=int)
-    names = []
-    for k in ids[first].astype(int):
-        seen[k] += 1
-        names.append(pieces[k].name if groups_of_piece[k] == 1 else f"{pieces[k].name} {seen[k]}/{groups_of_piece[k]}")
+    names = []  # the groups are in piece order: name each piece's groups "k/m" when there are several
+    for k, m in enumerate(np.bincount(ids[first].astype(np.intp), minlength=len(pieces)).tolist()):
+        name = pieces[k].name
+        names += [name] if m == 1 else [f"{name} {i}/{m}" for i in range(1, m + 1)]
     max_speed = float(np.abs(profile.velocity).max()) / RPM
     for pc in pieces:  # the exact extreme speed of the analytic pieces (their arrays are sampled)
         if isinstance(pc, _Poly):

@@ -135,12 +135,41 @@ def _curves(data_dir):
     return hit[:3]
 
 
-def _variant_rows(cs, size: tuple, ratio: tuple) -> np.ndarray:
+def _variant_rows(cs, size: tuple, ratio: tuple) -> tuple[np.ndarray, np.ndarray]:
+    """The curve set's rows of the distinct (size, ratio) pairs, and each variant's index into them
+    (the models of a pair share their curves, so each pair is evaluated once)."""
     rows = _CURVES[id(cs)][3]
     key = (size, ratio)
     if key not in rows:
-        rows[key] = np.array([cs.variant(int(s), int(r)) for s, r in zip(size, ratio)])
+        pairs = list(dict.fromkeys(zip(size, ratio)))
+        where = {p: i for i, p in enumerate(pairs)}
+        rows[key] = (np.array([cs.variant(int(s), int(r)) for s, r in pairs]),
+                     np.array([where[p] for p in zip(size, ratio)]))
     return rows[key]
+
+
+def _input_torque_band(cs, v, T, n, temp):
+    """efficiency.input_torque, nominal and pessimistic, from one evaluation of the curves and their
+    uncertainty (the efficiency module's kernels): |T| / (R η) and |T| / (R (η - u)) where T > 0,
+    T_nl and T_nl + u where T = 0. tests/test_motor.py checks it against input_torque."""
+    loaded = T > 0
+    nominal, pessimistic = np.empty(T.shape), np.empty(T.shape)
+    tt = np.full(int(loaded.sum()), temp)
+    if tt.size:
+        eta, u = _efficiency._load_efficiency_kernel(cs, v[loaded], n[loaded], tt, T[loaded], True)
+        R = cs.ratio.take(v[loaded])
+        low = eta - u
+        if (low <= 0).any():
+            raise OutOfRangeError("the efficiency minus its uncertainty is <= 0 at some point: the curve data's "
+                                  "uncertainty is too large for a pessimistic input torque")
+        nominal[loaded] = T[loaded] / (R * eta)
+        pessimistic[loaded] = T[loaded] / (R * low)
+    idle = ~loaded
+    if idle.any():
+        nl, unl = _efficiency._no_load_kernel(cs, v[idle], n[idle], np.full(int(idle.sum()), temp), True)
+        nominal[idle] = nl
+        pessimistic[idle] = nl + unl
+    return nominal, pessimistic
 
 
 def _gear_input_torque(size, ratio, torque, input_speed, efficiency, ambient_temperature, data_dir):
@@ -162,38 +191,36 @@ def _gear_input_torque(size, ratio, torque, input_speed, efficiency, ambient_tem
     if temp.ndim != 0:
         raise InvalidInputError(f"ambient_temperature must be one number [°C], got an array of shape {temp.shape}")
     temp = float(in_range("ambient_temperature", temp, "°C", *ranges["ambient_temperature"]))
-    v = _variant_rows(cs, tuple(size.tolist()), tuple(ratio.tolist()))
+    v, inverse = _variant_rows(cs, tuple(size.tolist()), tuple(ratio.tolist()))
+    first = np.unique(inverse, return_index=True)[1]  # one variant per pair
+    U = len(v)
     floor = a_min * cs.rated_torque.take(v)[:, None]
-    T2 = np.broadcast_to(T[None, :], (V, P))
-    light = (T2 > 0) & (T2 < floor)
-    Tq = np.where(light, floor, T2)
+    T2 = np.broadcast_to(T[None, :], (U, P))
+    light_u = (T2 > 0) & (T2 < floor)
+    Tq = np.where(light_u, floor, T2)
     n = np.abs(input_speed)
     above, below = n > hi, n < lo
-    nq = np.clip(n, lo, hi)  # the points above are set to NaN below: never a clamped number
-    vv = np.broadcast_to(v[:, None], (V, P))
-    tq = np.full((V, P), temp)
-    nominal = _efficiency._input_torque_kernel(cs, vv, Tq, nq, tq, False)
-    pessimistic = _efficiency._input_torque_kernel(cs, vv, Tq, nq, tq, True)
+    nq = np.clip(n[first], lo, hi)  # the points above are set to NaN below: never a clamped number
+    nominal, pessimistic = _input_torque_band(cs, np.broadcast_to(v[:, None], (U, P)), Tq, nq, temp)
+    nominal, pessimistic = nominal[inverse], pessimistic[inverse]
+    light = light_u[inverse]
     nominal[above] = np.nan
     pessimistic[above] = np.nan
     source = cs.efficiency_source()
-    flags = np.column_stack([above.any(axis=1), below.any(axis=1), light.any(axis=1)])
-    top = np.where(above, n, 0.0).max(axis=1)
-    notes, made = [], {}
-    for k in range(V):
-        key = (*flags[k].tolist(), float(top[k]))
-        if key not in made:
-            parts = [f"efficiency and no-load torque from the curves ({source}) at the phases' average input speeds; "
-                     "pessimistic: efficiency - u, no-load torque + u"]
-            if key[0]:
-                parts.append(f"input speed {key[3]:.0f} r/min is above the curves' {hi:g} r/min: "
-                             "motor torque unavailable (NaN)")
-            if key[1]:
-                parts.append(f"input speeds below {lo:g} r/min taken at {lo:g} r/min (conservative)")
-            if key[2]:
-                parts.append(f"output torques below {a_min:g} x rated torque taken at {a_min:g} x rated (conservative)")
-            made[key] = "; ".join(parts)
-        notes.append(made[key])
+    keys = list(zip(above.any(axis=1).tolist(), below.any(axis=1).tolist(), light.any(axis=1).tolist(),
+                    np.where(above, n, 0.0).max(axis=1).tolist()))
+    made = {}
+    for key in set(keys):
+        parts = [f"efficiency and no-load torque from the curves ({source}) at the phases' average input speeds; "
+                 "pessimistic: efficiency - u, no-load torque + u"]
+        if key[0]:
+            parts.append(f"input speed {key[3]:.0f} r/min is above the curves' {hi:g} r/min: motor torque unavailable (NaN)")
+        if key[1]:
+            parts.append(f"input speeds below {lo:g} r/min taken at {lo:g} r/min (conservative)")
+        if key[2]:
+            parts.append(f"output torques below {a_min:g} x rated torque taken at {a_min:g} x rated (conservative)")
+        made[key] = "; ".join(parts)
+    notes = [made[key] for key in keys]
     return nominal, pessimistic, notes
 
 
