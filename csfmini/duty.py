@@ -808,8 +808,9 @@ class DutyCycle:
                 bad = np.ones(len(frame), bool) if values is None else (values.isna() & frame[c].notna()).to_numpy()
                 if bad.any():
                     j = _first(bad)
-                    raise DutyCycleError(f"{label}, line {_data_line(path, j)}: column {c} must be a number, "
-                                         f"got {frame[c].iloc[j]!r}")
+                    raw = frame[c].iloc[j]
+                    raw = raw.item() if isinstance(raw, np.generic) else raw
+                    raise DutyCycleError(f"{label}, line {_data_line(path, j)}: column {c} must be a number, got {raw!r}")
                 frame[c] = values
         return cls.from_frame(frame, **kwargs)
 
