@@ -4,19 +4,21 @@ controls and check what the user would see without a browser.
 >>> w = VariantBrowser()
 >>> w.size.value, w.ratio.value, w.model.value
 (8, 100, '1U')
->>> w.result["rated_torque [N·m]"]
-2.4
+>>> print(w.result.loc["rated_torque", "SI"], w.result.loc["rated_torque", "SI unit"])
+2.4 N·m
 """
 
 from __future__ import annotations
 
 import html
+import re
 
 import ipywidgets as widgets
 import numpy as np
 import pandas as pd
 
 from . import units
+from .catalog import source
 from ._display import show as _show
 from .digitizer_widget import DigitizerWidget
 from .duty import DutyCycle
@@ -26,17 +28,124 @@ from .selection import select
 from .strainwave import StrainWaveDrawing, strain_wave_geometry
 
 __all__ = ["VariantBrowser", "SelectionExplorer", "StiffnessExplorer", "BearingExplorer",
-           "DigitizerWidget", "StrainWaveDrawing", "strain_wave_geometry"]
+           "DigitizerWidget", "StrainWaveDrawing", "strain_wave_geometry",
+           "catalog_units", "catalog_table", "catalog_note", "torsion_curve", "hysteresis_loop"]
+
+
+#: where each Gear field's catalog qualifier is: (table, header key, prefix of the header line or None)
+_QUALIFIERS: dict[str, tuple[tuple[str, str, str | None], ...]] = {
+    "rated_torque": (("rating", "condition", None),),
+    "repeated_peak_torque": (("rating", "remark", "rated_torque and repeated_peak_torque"),),
+    "momentary_torque_limit": (("rating", "remark", "momentary_torque_limit"),),
+    "ratcheting_torque": (("ratcheting_torque", "remark", None),),
+    "hysteresis": (("hysteresis", "qualifier", None), ("hysteresis", "condition", None)),
+    "backlash": (("backlash", "qualifier", None),),
+    "positioning_accuracy": (("positioning_accuracy", "condition", None),),
+    "starting_torque": (("starting_torque", "qualifier", None),),
+    "backdriving_torque": (("backdriving_torque", "qualifier", None), ("backdriving_torque", "remark", None)),
+    "stiffness": (("torsional_stiffness", "qualifier", None), ("torsional_stiffness", "condition", None)),
+    "output_bearing.allowable_radial_load": (("output_bearing", "scope", "allowable_radial_load"),),
+}
+
+_LINES = re.compile(r"\blines? (\d+(?:-\d+)?):")
+
+
+def catalog_note(table: str, key: str, prefix: str | None = None, *, lines: bool = True) -> str:
+    """The catalog's qualifier of a table as display text, read from its CSV header.
+
+    Joins the header lines ``key`` of ``csfmini.source(table)`` (only those starting with
+    ``prefix`` when given), each cut at its first citation and followed by the catalog lines it
+    cites, so that a notebook never retypes a qualifier.
+
+    Parameters
+    ----------
+    table : str
+        Table name (``csfmini.table_names()``).
+    key : str
+        Header key: ``qualifier``, ``condition``, ``scope``, ``remark`` ...
+    prefix : str, optional
+        Keep only the lines beginning with it (a column name); the prefix and its colon are dropped.
+    lines : bool, optional
+        Append the cited catalog lines, ``[line 670]``.
+
+    Returns
+    -------
+    str
+        The text, ``"; "`` between lines; empty when the header has no such line.
+
+    Examples
+    --------
+    >>> catalog_note("torsional_stiffness", "qualifier")
+    'typical values [line 670]'
+    >>> catalog_note("output_bearing", "scope", "allowable_radial_load", lines=False)
+    'models 1U 2XH-J'
+    """
+    out = []
+    for line in source(table).get(key, []):
+        if prefix is not None:
+            if not line.startswith(prefix):
+                continue
+            head, sep, rest = line.partition(": ")
+            line = rest if sep and " " not in head.replace(", ", ",") else line
+        text = line.split(" (")[0].rstrip(";,")
+        group = line[len(text):].split('")')[0]  # the citation right after the text, not later ones
+        cited = sorted(set(_LINES.findall(group)), key=lambda n: int(n.split("-")[0]))
+        if lines and cited:
+            text += f" [line{'s' if len(cited) > 1 or '-' in cited[0] else ''} {', '.join(cited)}]"
+        out.append(text)
+    return "; ".join(out)
+
+
+def _qualifier(field: str) -> str:
+    spec = _QUALIFIERS.get(field) or _QUALIFIERS.get(field.split(".")[0] if field.startswith("stiffness.") else "", ())
+    return "; ".join(t for t in (catalog_note(*q) for q in spec) if t)
+
+
+def _catalog_value(name: str, unit: str, value: float) -> tuple[float, str]:
+    """One SI value in the unit the catalog prints it in (Tables 2, 13-18, p. 19)."""
+    field = name.rpartition(".")[2]
+    if unit == "rad":
+        if field == "backlash":  # Table 18 prints arc-sec
+            return round(units.to_arcsec(value)), "arc-sec"
+        return round(units.to_arcmin(value), 2), "arc-min"
+    if unit == "kg·m²":
+        return float(f"{units.to_kgcm2(value):.3g}"), "kg·cm²"
+    if unit == "m":
+        return round(units.to_mm(value), 3), "mm"
+    if unit == "N·m/rad" and field in ("K1", "K2", "K3"):  # Tables 14-16 print x10^4 N·m/rad
+        return round(value / 1e4, 3), "×10⁴ N·m/rad"
+    if unit == "N·m" and field in ("starting_torque", "no_load_running_torque_compensation"):
+        return float(f"{units.to_Ncm(value):.3g}"), "N·cm"
+    if unit == "N" and field in ("dynamic_rating", "static_rating"):  # Table 13 prints x10^2 N
+        return round(value / 100.0, 2), "×10² N"
+    return float(f"{value:.4g}"), unit
 
 
 def catalog_units(series: pd.Series) -> pd.Series:
-    """A Gear.to_series() in the catalog's display units (N·m and in-lb, arc-min, kg·cm², mm).
+    """A Gear.to_series() in the catalog's display units.
+
+    Torques in N·m (Table 2), starting torque and no-load compensation in N·cm (p. 17-19),
+    torsional stiffness in ×10⁴ N·m/rad (Tables 14-16), hysteresis and positioning accuracy in
+    arc-min (Table 17, p. 19), backlash in arc-sec (Table 18), bearing ratings in ×10² N and
+    lengths in mm (Table 13), inertia in kg·cm² (Table 2). A value the variant does not have
+    (the 2XH-F's allowable radial load) stays None.
+
+    Parameters
+    ----------
+    series : pandas.Series
+        :meth:`csfmini.Gear.to_series` (index ``"name [SI unit]"``).
+
+    Returns
+    -------
+    pandas.Series
+        Index ``"name [catalog unit]"``.
 
     Examples
     --------
     >>> from csfmini import gear
-    >>> catalog_units(gear("CSF-8-100-1U").to_series())["hysteresis [arc-min]"]
-    2.0
+    >>> s = catalog_units(gear("CSF-14-50-1U").to_series())
+    >>> s["hysteresis [arc-min]"], s["starting_torque [N·cm]"], s["stiffness.K1 [×10⁴ N·m/rad]"]
+    (1.0, 4.1, 0.286)
     """
     out = {}
     for key, value in series.items():
@@ -44,29 +153,64 @@ def catalog_units(series: pd.Series) -> pd.Series:
             out[key] = value
             continue
         name, _, unit = key.partition(" [")
-        unit = unit.rstrip("]")
-        if unit == "rad":
-            out[f"{name} [arc-min]"] = round(units.to_arcmin(value), 2)
-        elif unit == "kg·m²":
-            out[f"{name} [kg·cm²]"] = float(f"{units.to_kgcm2(value):.3g}")
-        elif unit == "m":
-            out[f"{name} [mm]"] = round(units.to_mm(value), 3)
-        elif unit == "N·m/rad":
-            out[f"{name} [N·m/rad]"] = float(f"{value:.4g}")
-        else:
-            out[key] = float(f"{value:.4g}")
+        shown, shown_unit = _catalog_value(name, unit.rstrip("]"), value)
+        out[f"{name} [{shown_unit}]"] = shown
     return pd.Series(out, name=series.name, dtype=object)
 
 
+def catalog_table(series: pd.Series) -> pd.DataFrame:
+    """Every value of a Gear.to_series() in SI and in catalog units side by side, with its qualifier.
+
+    Parameters
+    ----------
+    series : pandas.Series
+        :meth:`csfmini.Gear.to_series` (index ``"name [SI unit]"``).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Index the value's name; columns ``SI``, ``SI unit``, ``catalog``, ``catalog unit`` and
+        ``qualifier`` (the catalog's own words from the CSV headers, with their lines: typical or
+        maximum values, measurement conditions, models it applies to). SI values are rounded to
+        6 significant digits (no float noise); a value the variant lacks is ``"n/a"``.
+
+    Examples
+    --------
+    >>> from csfmini import gear
+    >>> t = catalog_table(gear("CSF-14-50-1U").to_series())
+    >>> print(*t.loc["stiffness.K1", ["SI", "SI unit", "catalog", "catalog unit"]])
+    2860.0 N·m/rad 0.286 ×10⁴ N·m/rad
+    >>> t.loc["stiffness.K1", "qualifier"]
+    'typical values [line 670]; load applied to the output with the input locked [line 670]'
+    """
+    rows = {}
+    for key, value in series.items():
+        name, _, unit = key.partition(" [")
+        if not unit:
+            continue  # code, size, ratio, model: the series' name says them
+        unit = unit.rstrip("]")
+        if value is None or (isinstance(value, float) and np.isnan(value)):
+            si, shown, shown_unit = "n/a", "n/a", ""
+        else:
+            si = float(f"{value:.6g}")
+            shown, shown_unit = _catalog_value(name, unit, float(value))
+        rows[name] = {"SI": si, "SI unit": unit, "catalog": shown, "catalog unit": shown_unit, "qualifier": _qualifier(name)}
+    return pd.DataFrame.from_dict(rows, orient="index").rename_axis(series.name)
+
+
 class VariantBrowser:
-    """Pick size, ratio and model; see every catalog value of the variant (in catalog units)."""
+    """Pick size, ratio and model; see every catalog value of the variant in SI and in catalog units.
+
+    ``result`` is :func:`catalog_table` of the variant: SI beside the catalog's display unit, and
+    the catalog's qualifier of each value (typical or maximum, measurement condition, scope).
+    """
 
     def __init__(self, size: int = 8, ratio: int = 100, model: str = "1U"):
         self.size = widgets.Dropdown(options=list(SIZES), value=size, description="size")
         self.ratio = widgets.Dropdown(options=list(RATIOS[size]), value=ratio, description="ratio")
         self.model = widgets.Dropdown(options=list(MODELS), value=model, description="model")
         self.output = widgets.Output()
-        self.result: pd.Series | None = None
+        self.result: pd.DataFrame | None = None
         self.size.observe(self._on_size, names="value")
         for w in (self.ratio, self.model):
             w.observe(lambda change: self.update(), names="value")
@@ -85,10 +229,10 @@ class VariantBrowser:
         """The variant the controls show."""
         return Gear(self.size.value, self.ratio.value, self.model.value)
 
-    def update(self) -> pd.Series:
+    def update(self) -> pd.DataFrame:
         """Recompute the table for the current controls."""
-        self.result = catalog_units(self.gear.to_series())
-        _show(self.output, self.result.to_frame())
+        self.result = catalog_table(self.gear.to_series())
+        _show(self.output, self.result)
         return self.result
 
     def widget(self) -> widgets.Widget:
@@ -215,30 +359,54 @@ class SelectionExplorer:
 
 
 class StiffnessExplorer:
-    """Torque slider and variant choice: windup on the three-segment curve, lost motion, budget."""
+    """Torque slider and variant choice: windup on the three-segment curve, lost motion, budget.
+
+    ``result`` is :meth:`csfmini.Gear.positioning_budget` at the slider's torque amplitude, in
+    arc-min and rad, with the basis of each entry: the catalog's qualifier (typical stiffness and
+    hysteresis, maximum backlash, accuracy measured without reversing) and how sums are formed.
+    The row ``lost_motion_loop`` is the reading of notebook 03: the hysteresis loop of Table 17
+    lies inside the tips ±θ(T), so the peak-to-peak play is 2θ(T) + backlash.
+    """
 
     def __init__(self, code: str = "CSF-14-50-1U", torque: float = 4.0):
         from .gear import gear, gears
 
         self.variant = widgets.Dropdown(options=[g.code for g in gears()], value=gear(code).code, description="variant")
-        self.torque = widgets.FloatSlider(value=torque, min=0.0, max=20.0, step=0.1, description="T [N·m]")
+        self.torque = widgets.FloatSlider(value=torque, min=0.0, max=60.0, step=0.1, description="±T [N·m]")
         self.output = widgets.Output()
-        self.result: pd.Series | None = None
+        self.result: pd.DataFrame | None = None
         for w in (self.variant, self.torque):
             w.observe(lambda change: self.update(), names="value")
         self.update()
 
-    def update(self) -> pd.Series:
+    def update(self) -> pd.DataFrame:
         from .gear import gear
 
         g = gear(self.variant.value)
+        oldham = True
         try:
             budget = g.positioning_budget(self.torque.value)
-        except KeyError:
+        except KeyError:  # Table 18 has no size 5: no Oldham backlash to add
+            oldham = False
             budget = g.positioning_budget(self.torque.value, oldham=False)
-        self.result = pd.Series({f"{k} [arc-min]": round(units.to_arcmin(v), 3) for k, v in budget.items()},
-                                name=budget.name)
-        _show(self.output, self.result.to_frame())
+        budget = budget.copy()
+        budget["lost_motion_loop"] = 2.0 * budget["windup"] + budget["backlash"]
+        typical, maximum = catalog_note("torsional_stiffness", "qualifier"), catalog_note("backlash", "qualifier")
+        basis = {
+            "windup": f"θ(T) on the three-segment curve, Tables 14-16: {typical}",
+            "hysteresis": f"Table 17, loop between ± rated torque: {catalog_note('hysteresis', 'qualifier')}",
+            "backlash": f"Table 18, Oldham coupling: {maximum}" if oldham else "no Oldham coupling (Table 18 has no size 5): 0",
+            "lost_motion": "csfmini.lost_motion: 2·windup + hysteresis + backlash (counts the hysteresis once more than the loop holds)",
+            "positioning_accuracy": f"p. 19: {catalog_note('positioning_accuracy', 'condition')}",
+            "worst_case": "lost_motion + positioning_accuracy, added as a worst case",
+            "lost_motion_loop": "2·windup + backlash: the hysteresis loop lies between the tips ±θ(T)",
+        }
+        self.result = pd.DataFrame({
+            "value [arc-min]": [round(units.to_arcmin(v), 3) for v in budget.to_numpy()],
+            "value [rad]": [float(f"{v:.3g}") for v in budget.to_numpy()],
+            "basis": [basis[k] for k in budget.index],
+        }, index=budget.index).rename_axis(f"{g.code} at ±{self.torque.value:g} N·m")
+        _show(self.output, self.result)
         return self.result
 
     def widget(self) -> widgets.Widget:
@@ -247,6 +415,20 @@ class StiffnessExplorer:
 
 def torsion_curve(stiffness, max_torque: float, points: int = 201) -> pd.DataFrame:
     """Torque and windup along the three-segment curve, for plotting [N·m], [arc-min].
+
+    Parameters
+    ----------
+    stiffness : Stiffness
+        ``Gear.stiffness`` (T1, T2 [N·m], K1-K3 [N·m/rad], typical values of Tables 14-16).
+    max_torque : float
+        Largest torque [N·m]; beyond T2 the curve shows the third segment, K3.
+    points : int, optional
+        Number of points from 0 to ``max_torque``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``torque_Nm`` and ``windup_arcmin``.
 
     Examples
     --------
@@ -262,11 +444,86 @@ def torsion_curve(stiffness, max_torque: float, points: int = 201) -> pd.DataFra
     return pd.DataFrame({"torque_Nm": T, "windup_arcmin": units.to_arcmin(torsion_angle(T, s.T1, s.T2, s.K1, s.K2, s.K3))})
 
 
+def hysteresis_loop(stiffness, hysteresis: float, torque: float, points: int = 101) -> pd.DataFrame:
+    """A closed, schematic hysteresis loop between -T and +T, for plotting [N·m], [arc-min].
+
+    The catalog's figure 8 is missing from the text; Table 17 gives only the loop's width at zero
+    torque for a cycle to ± rated torque. The loop drawn here follows the three-segment curve
+    θ(T) (Tables 14-16) shifted by δ(T) = h/2 · (1 - (T/Ta)²): unloading from +Ta runs above the
+    curve, loading from -Ta below it, the branches meet at the tips ±θ(Ta) and are h apart at zero
+    torque. The shape between is an assumption; the width and the tips are the catalog's.
+
+    Parameters
+    ----------
+    stiffness : Stiffness
+        ``Gear.stiffness`` (typical values of Tables 14-16).
+    hysteresis : float
+        Width of the loop at zero torque h [rad], >= 0 (Table 17, at ± rated torque).
+    torque : float
+        Amplitude Ta of the cycle [N·m], > 0.
+    points : int, optional
+        Points per branch.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns ``torque_Nm``, ``windup_arcmin`` and ``branch`` (``unloading`` from +Ta to -Ta,
+        then ``loading`` back to +Ta); the last point equals the first.
+
+    Examples
+    --------
+    >>> from csfmini import gear
+    >>> g = gear("CSF-14-50-1U")
+    >>> loop = hysteresis_loop(g.stiffness, g.hysteresis, g.rated_torque, points=5)
+    >>> loop.loc[loop["torque_Nm"] == 0.0, "windup_arcmin"].round(3).tolist()  # ± h/2 at zero torque
+    [0.498, -0.498]
+    >>> bool(loop.iloc[0]["windup_arcmin"] == loop.iloc[-1]["windup_arcmin"])  # closed
+    True
+    """
+    from .errors import OutOfRangeError
+    from .stiffness import torsion_angle
+
+    if not np.isfinite(torque) or torque <= 0:
+        raise OutOfRangeError(f"torque must be a finite amplitude > 0 [N·m], got {torque!r}")
+    if not np.isfinite(hysteresis) or hysteresis < 0:
+        raise OutOfRangeError(f"hysteresis must be finite and >= 0 [rad], got {hysteresis!r}")
+    s = stiffness
+    down = np.linspace(torque, -torque, points)
+    up = down[::-1]
+    delta = hysteresis / 2.0 * (1.0 - (down / torque) ** 2)
+    theta = lambda T: torsion_angle(T, s.T1, s.T2, s.K1, s.K2, s.K3)  # noqa: E731
+    T = np.concatenate([down, up])
+    windup = np.concatenate([theta(down) + delta, theta(up) - delta[::-1]])
+    return pd.DataFrame({"torque_Nm": T, "windup_arcmin": units.to_arcmin(windup),
+                         "branch": ["unloading"] * points + ["loading"] * points})
+
+
 class BearingExplorer:
-    """Loads and arms on the output bearing: every intermediate number of the catalog's procedure."""
+    """Loads, arms, speed and the load factor fw on the output bearing: every intermediate number.
+
+    The loads are taken as constant, so the averages of equations 10-11 equal the maxima
+    (Frav = Frmax, Faav = Famax). The load factor fw (list 3: 1-1.2 steady, 1.2-1.5 normal,
+    1.5-3 impact and vibration) divides the dynamic rating in equation 13: fw = 1.5 cuts the life
+    1.5^(10/3) = 3.9 times.
+
+    Parameters
+    ----------
+    code : str
+        Variant code.
+    radial_load, axial_load : float
+        Fr, Fa [N].
+    radial_arm, axial_arm : float
+        Lr, La [m].
+    output_speed : float
+        Average output speed Nav [r/min].
+    load_factor : float
+        fw (list 3) [-], 1 to 3.
+    """
 
     def __init__(self, code: str = "CSF-11-50-1U", radial_load: float = 50.0, axial_load: float = 20.0,
-                 radial_arm: float = 0.020, axial_arm: float = 0.0, output_speed: float = 30.0):
+                 radial_arm: float = 0.020, axial_arm: float = 0.0, output_speed: float = 30.0,
+                 load_factor: float = 1.0):
+        from .bearing import LOAD_FACTOR_RANGE
         from .gear import gear, gears
 
         self.variant = widgets.Dropdown(options=[g.code for g in gears()], value=gear(code).code, description="variant")
@@ -275,9 +532,12 @@ class BearingExplorer:
         self.radial_arm = widgets.FloatSlider(value=radial_arm * 1e3, min=0.0, max=100.0, step=1.0, description="Lr [mm]")
         self.axial_arm = widgets.FloatSlider(value=axial_arm * 1e3, min=0.0, max=100.0, step=1.0, description="La [mm]")
         self.speed = widgets.FloatSlider(value=output_speed, min=1.0, max=200.0, step=1.0, description="Nav [r/min]")
+        lo, hi = LOAD_FACTOR_RANGE
+        self.load_factor = widgets.FloatSlider(value=load_factor, min=lo, max=hi, step=0.05, description="fw (list 3)",
+                                               style={"description_width": "80px"})
         self.output = widgets.Output()
         self.result: pd.Series | None = None
-        for w in (self.variant, self.radial, self.axial, self.radial_arm, self.axial_arm, self.speed):
+        for w in (self.variant, self.radial, self.axial, self.radial_arm, self.axial_arm, self.speed, self.load_factor):
             w.observe(lambda change: self.update(), names="value")
         self.update()
 
@@ -288,22 +548,32 @@ class BearingExplorer:
         g = gear(self.variant.value)
         ob = g.output_bearing
         Fr, Fa, Lr, La = self.radial.value, self.axial.value, self.radial_arm.value / 1e3, self.axial_arm.value / 1e3
+        fw = self.load_factor.value
         M = bearing.max_moment_load(Fr, Fa, Lr, La, ob.offset)
         X, Y = bearing.load_coefficients(Fr, Fa, Lr, La, ob.offset, ob.pitch_diameter)
         Pc = bearing.dynamic_equivalent_load(Fr, Fa, Lr, La, ob.offset, ob.pitch_diameter)
         P0 = bearing.static_equivalent_load(Fr, Fa, M, ob.pitch_diameter)
-        life = bearing.output_bearing_life(ob.dynamic_rating, Pc, self.speed.value) if Pc > 0 else float("inf")
-        fs = bearing.static_safety_factor(ob.static_rating, P0) if P0 > 0 else float("inf")
+        life = bearing.output_bearing_life(ob.dynamic_rating, Pc, self.speed.value, load_factor=fw) if Pc > 0 else None
+        fs = bearing.static_safety_factor(ob.static_rating, P0) if P0 > 0 else None
+        # the radial load Mc allows with this Fa and these arms: Fr (Lr + R) + Fa La <= Mc
+        fr_moment = max(0.0, (ob.allowable_moment - Fa * La) / (Lr + ob.offset))
         self.result = pd.Series({
-            "Mmax [N·m]": round(M, 4), "Mc [N·m]": ob.allowable_moment, "X": X, "Y": Y,
-            "Pc [N]": round(Pc, 2), "L10 [h]": float(f"{life:.4g}"), "P0 [N]": round(P0, 2), "fs": round(fs, 2),
-            "Fr allowable [N]": ob.allowable_radial_load, "Fa allowable [N]": ob.allowable_axial_load,
-        }, name=g.code)
+            "fw (list 3)": round(fw, 2), "Mmax [N·m]": round(M, 4), "Mc [N·m]": ob.allowable_moment, "X": X, "Y": Y,
+            "Pc [N]": round(Pc, 2), "L10 [h]": "n/a (no load)" if life is None else _engineering(life),
+            "P0 [N]": round(P0, 2), "fs [–]": "n/a (no load)" if fs is None else round(fs, 2),
+            "Fr allowed by Mc [N]": round(fr_moment, 1),
+            "Fr allowable [N]": "n/a (Table 13: 1U and 2XH-J only)" if ob.allowable_radial_load is None else ob.allowable_radial_load,
+            "Fa allowable [N]": ob.allowable_axial_load,
+        }, name=g.code, dtype=object)
         _show(self.output, self.result.to_frame())
         return self.result
 
     def widget(self) -> widgets.Widget:
         return widgets.VBox([self.variant, widgets.HBox([self.radial, self.axial]),
-                             widgets.HBox([self.radial_arm, self.axial_arm]), self.speed, self.output])
+                             widgets.HBox([self.radial_arm, self.axial_arm]), widgets.HBox([self.speed, self.load_factor]),
+                             self.output])
 
 
+def _engineering(value: float) -> float:
+    """Three significant digits, as a whole number from 100 up (2.11e7 h -> 21100000.0)."""
+    return float(f"{value:.3g}")

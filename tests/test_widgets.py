@@ -18,13 +18,53 @@ def test_variant_browser_follows_the_controls():
     assert w.ratio.options == (30, 50, 80, 100)
     w.ratio.value = 80
     w.model.value = "2XH-F"
-    assert w.result["code"] == "CSF-14-80-2XH-F"
-    assert w.result["rated_torque [N·m]"] == 7.8
-    assert w.result["hysteresis [arc-min]"] == 1.0  # Table 17: 2.9e-4 rad
-    assert w.result["mass [kg]"] == 0.295
+    r = w.result
+    assert r.index.name == "CSF-14-80-2XH-F"
+    assert r.loc["rated_torque", "SI"] == 7.8 and r.loc["rated_torque", "SI unit"] == "N·m"
+    assert r.loc["hysteresis", "catalog"] == 1.0 and r.loc["hysteresis", "catalog unit"] == "arc-min"  # Table 17: 2.9e-4 rad
+    assert r.loc["mass", "SI"] == 0.295
     w.size.value = 5  # ratio 80 does not exist for size 5: the browser falls back to 100
-    assert w.ratio.value == 100 and w.result["code"] == "CSF-5-100-2XH-F"
+    assert w.ratio.value == 100 and w.result.index.name == "CSF-5-100-2XH-F"
     assert len(w.output.outputs) == 1
+
+
+def test_catalog_units_are_the_units_the_catalog_prints():
+    """CSF-14-100-1U: starting torque 2.5 N·cm (p. 19), K1 0.378e4 N·m/rad (Table 16), backlash 18 arc-sec
+    (Table 18: 8.7e-5 rad), C = 61.2 x10^2 N (Table 13), inertia 3.3e-2 kg·cm² (Table 2)."""
+    from csfmini.widgets import catalog_table, catalog_units
+    s = catalog_units(csfmini.gear("CSF-14-100-1U").to_series())
+    assert s["starting_torque [N·cm]"] == 2.5
+    assert s["stiffness.K1 [×10⁴ N·m/rad]"] == 0.378
+    assert s["backlash [arc-sec]"] == 18
+    assert s["output_bearing.dynamic_rating [×10² N]"] == 61.2
+    assert s["moment_of_inertia [kg·cm²]"] == 0.033
+    t = catalog_table(csfmini.gear("CSF-14-50-1U").to_series())
+    assert t.loc["stiffness.K1", "SI"] == 2860.0  # no float noise (2859.9999999999995 from 0.286e4)
+    assert t.loc["starting_torque", "SI"] == 0.041 and t.loc["starting_torque", "catalog"] == 4.1
+
+
+def test_catalog_table_carries_the_catalog_qualifiers():
+    from csfmini.widgets import catalog_table
+    t = catalog_table(csfmini.gear("CSF-11-50-2XH-F").to_series())
+    q = t["qualifier"]
+    assert q["stiffness.K2"].startswith("typical values [line 670]") and "input locked" in q["stiffness.K2"]
+    assert q["hysteresis"].startswith("typical values [line 739]")
+    assert q["backlash"] == "maximum values [line 781]"
+    assert q["positioning_accuracy"] == "measured over one complete output revolution, without reversing direction [line 636]"
+    assert "2000 r/min" in q["rated_torque"] and "lines 131, 157" in q["rated_torque"]
+    assert "never occur in the normal operating cycle" in q["momentary_torque_limit"] and "[line 169]" in q["momentary_torque_limit"]
+    assert q["starting_torque"].startswith("maximum values at 20 °C")
+    # the 2XH-F has no allowable radial load (Table 13 defines it for the 1U and 2XH-J shafts)
+    assert t.loc["output_bearing.allowable_radial_load", "SI"] == "n/a"
+    assert q["output_bearing.allowable_radial_load"] == "models 1U 2XH-J [line 392]"
+    assert q["average_torque_limit"] == ""
+
+
+def test_catalog_note_reads_the_header_not_a_copy():
+    from csfmini.widgets import catalog_note
+    assert catalog_note("hysteresis", "condition", lines=False) == csfmini.source("hysteresis")["condition"][0].split(" (")[0]
+    assert catalog_note("rating", "remark", "momentary_torque_limit", lines=False).startswith("for a collision")
+    assert catalog_note("rating", "scope") == ""
 
 
 def test_selection_explorer_updates_verdict_and_table():
@@ -50,11 +90,40 @@ def test_selection_explorer_updates_verdict_and_table():
 
 def test_stiffness_explorer():
     w = StiffnessExplorer("CSF-14-50-1U", torque=0.5)
-    assert w.result["windup [arc-min]"] == pytest.approx(0.601, abs=1e-3)  # the catalog's 0.6 arc-min
+    assert w.result.loc["windup", "value [arc-min]"] == pytest.approx(0.601, abs=1e-3)  # the catalog's 0.6 arc-min
     w.torque.value = 4.0
-    assert w.result["windup [arc-min]"] == pytest.approx(4.223, abs=1e-3)  # about 4.2 arc-min
+    r = w.result
+    assert r.loc["windup", "value [arc-min]"] == pytest.approx(4.223, abs=1e-3)  # about 4.2 arc-min
+    # 2 · 4.223 + 0.997 (Table 17, 2.9e-4 rad) + 0.602 (Table 18, 17.5e-5 rad) = 10.044 arc-min
+    assert r.loc["lost_motion", "value [arc-min]"] == pytest.approx(10.044, abs=1e-3)
+    assert r.loc["lost_motion_loop", "value [arc-min]"] == pytest.approx(2 * 4.223 + 0.602, abs=2e-3)
+    assert "typical values" in r.loc["windup", "basis"] and "maximum values" in r.loc["backlash", "basis"]
+    assert "without reversing" in r.loc["positioning_accuracy", "basis"]
     w.variant.value = "CSF-5-30-1U"  # no Oldham backlash in Table 18 for size 5: budget without it
-    assert w.result["backlash [arc-min]"] == 0.0
+    assert w.result.loc["backlash", "value [arc-min]"] == 0.0 and "no Oldham" in w.result.loc["backlash", "basis"]
+
+
+def test_torsion_curve_reaches_the_third_segment():
+    """CSF-14-50-1U (Table 15): above T2 = 6.9 N·m the slope is K3 = 4400 N·m/rad, so from 10 to 12 N·m
+    the windup grows by 2 / 4400 rad = 1.5626 arc-min."""
+    from csfmini.widgets import torsion_curve
+    c = torsion_curve(csfmini.gear("CSF-14-50-1U").stiffness, 12.0, points=7)
+    assert c["torque_Nm"].tolist() == [0.0, 2.0, 4.0, 6.0, 8.0, 10.0, 12.0]
+    assert c["windup_arcmin"].iloc[-1] - c["windup_arcmin"].iloc[-2] == pytest.approx(2 / 4400 / csfmini.units.ARCMIN, rel=1e-9)
+
+
+def test_hysteresis_loop_is_closed_with_the_width_of_table_17():
+    from csfmini.widgets import hysteresis_loop
+    g = csfmini.gear("CSF-8-100-1U")  # Table 17: 5.8e-4 rad = 1.994 arc-min
+    loop = hysteresis_loop(g.stiffness, g.hysteresis, g.rated_torque, points=41)
+    at_zero = loop.loc[loop["torque_Nm"].abs() < 1e-12].set_index("branch")["windup_arcmin"]
+    assert at_zero["unloading"] - at_zero["loading"] == pytest.approx(5.8e-4 / csfmini.units.ARCMIN, rel=1e-9)
+    assert loop["windup_arcmin"].iloc[0] == loop["windup_arcmin"].iloc[-1]  # closed
+    tips = loop.loc[loop["torque_Nm"].abs() == g.rated_torque, "windup_arcmin"]
+    theta = csfmini.units.to_arcmin(csfmini.torsion_angle(g.rated_torque, *(getattr(g.stiffness, k) for k in ("T1", "T2", "K1", "K2", "K3"))))
+    assert sorted(tips.round(9).unique()) == [round(-theta, 9), round(theta, 9)]  # branches meet on the curve's tips
+    with pytest.raises(ValueError, match="torque must be a finite amplitude > 0"):
+        hysteresis_loop(g.stiffness, g.hysteresis, 0.0)
 
 
 def test_bearing_explorer_shows_every_intermediate_number():
@@ -62,9 +131,20 @@ def test_bearing_explorer_shows_every_intermediate_number():
     w = BearingExplorer("CSF-11-50-1U", radial_load=50.0, axial_load=20.0, radial_arm=0.020, axial_arm=0.0, output_speed=30.0)
     r = w.result  # the hand-computed example of tests/test_worked_examples.py
     assert r["Mmax [N·m]"] == pytest.approx(1.45) and (r["X"], r["Y"]) == (1.0, 0.45)
-    assert r["Pc [N]"] == pytest.approx(164.45, abs=0.01) and r["fs"] == pytest.approx(21.55, abs=0.01)
+    assert r["Pc [N]"] == pytest.approx(164.45, abs=0.01) and r["fs [–]"] == pytest.approx(21.55, abs=0.01)
+    assert r["fw (list 3)"] == 1.0 and r["L10 [h]"] == 21100000.0  # 2.111e7 h, three digits
+    # Fr allowed by Mc: 6.6 / (0.020 + 0.009) = 227.6 N
+    assert r["Fr allowed by Mc [N]"] == 227.6
+    life_1 = csfmini.output_bearing_life(3890.0, 164.4545, 30.0)
+    w.load_factor.value = 1.5  # list 3: impact; the life falls 1.5^(10/3) = 3.86 times
+    assert w.result["L10 [h]"] == float(f"{life_1 / 1.5 ** (10 / 3):.3g}") and life_1 / w.result["L10 [h]"] == pytest.approx(3.86, abs=0.01)
     w.axial.value = 1000.0  # axial dominant: list 2 switches
     assert (w.result["X"], w.result["Y"]) == (0.67, 0.67)
+    w.variant.value = "CSF-11-50-2XH-F"  # Table 13 gives no allowable radial load for the flange
+    assert w.result["Fr allowable [N]"].startswith("n/a")
+    w.radial.value = 0.0
+    w.axial.value = 0.0
+    assert w.result["L10 [h]"] == "n/a (no load)" and w.result["fs [–]"] == "n/a (no load)"
 
 
 def test_design_review_updates_and_exports(tmp_path, monkeypatch):
