@@ -15,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import dataclasses
-import inspect
 import json
 import sys
 from pathlib import Path
@@ -25,7 +24,7 @@ import pandas as pd
 
 from .duty import DutyCycle, read_toml
 from .errors import CatalogError, DutyCycleError
-from .options import LIFE_BASES, SelectionOptions, static_safety_limit
+from .options import LIFE_BASES, SelectionOptions
 from .selection import CHECKS, select
 from .variants import MODELS
 
@@ -140,23 +139,6 @@ def read_duty_file(path: str | Path):
     return duty, Motor(**spec)
 
 
-def _run_select(duty: DutyCycle, opts: SelectionOptions, given: set[str]) -> pd.DataFrame:
-    """select() with the options: whole when it takes ``options=``, else field by field."""
-    params = inspect.signature(select).parameters
-    if "options" in params:
-        return select(duty, options=opts)
-    unsupported = sorted(f for f in given if f not in params)  # pragma: no cover - until select takes options=
-    if unsupported:  # pragma: no cover
-        flags = [flag for flag, (field, _, _) in OPTIONS.items() if field in unsupported]
-        raise DutyCycleError(f"{', '.join(flags)}: not supported by this version of select() yet")
-    fields = {f.name: getattr(opts, f.name) for f in dataclasses.fields(opts) if f.name in params}  # pragma: no cover
-    if fields.get("static_safety", 0) is None:  # pragma: no cover
-        fields["static_safety"] = static_safety_limit(impact=duty.momentary is not None,
-                                                      oscillating=duty.oscillation is not None,
-                                                      high_accuracy=opts.high_accuracy)
-    return select(duty, **fields)  # pragma: no cover
-
-
 def _markdown(frame: pd.DataFrame) -> str:
     def cell(x):
         if isinstance(x, (float, np.floating)):
@@ -209,7 +191,7 @@ def _select(args: argparse.Namespace) -> int:
     if motor is not None:
         fields["motor"] = motor
     opts = SelectionOptions.build(None, **fields)
-    ranked = _run_select(duty, opts, given)
+    ranked = select(duty, options=opts)
     _print(ranked, duty, opts, args.format, args.all_columns)
     return 0 if bool(ranked["passes"].any()) else 1
 

@@ -6,8 +6,11 @@ import json
 import subprocess
 import sys
 
+import pandas as pd
 import pytest
 
+import csfmini.cli as cli
+from csfmini import SelectionOptions
 from csfmini.cli import main
 from test_duty import CSV, TOML
 
@@ -54,3 +57,132 @@ def test_installed_entry_point(files):
     exe = subprocess.run([sys.executable, "-m", "csfmini.cli", "select", str(files / "d.toml"), "--format", "csv"],
                          capture_output=True, text=True)
     assert exe.returncode == 0 and exe.stdout.startswith("code,")
+
+
+# -- issue 11, defect 10 -------------------------------------------------------------------------------
+
+
+def test_json_with_a_temperature(files, capsys):
+    """`--temperature 20 --format json` crashed with KeyError: 'units' (pd.concat drops attrs)."""
+    assert main(["select", str(files / "d.toml"), "--temperature", "20", "--format", "json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert data["units"]["average_torque_value"] == "N·m" and data["options"]["ambient_temperature"] == 20.0
+    assert len(data["candidates"]) == 39 and "efficiency_min" in data["candidates"][0]
+
+
+@pytest.mark.parametrize("name, text, message", [
+    ("shift.csv", "name,torque_Nm,speed_rpm,duration_s\na,4.0,30,0.1,0.5\n",
+     "line 2 has 5 values but the header has 4 columns"),
+    ("phases.toml", "[phases]\ntorque = 1\nspeed = 1\nduration = 1\n", "phases must be an array of tables ([[phases]] in TOML"),
+    ("deep.toml", "x = " + "[" * 5000 + "]" * 5000 + "\n", "it is nested too deeply"),
+    ("big.toml", "[[phases]]\ntorque = 1" + "0" * 400 + "\nspeed = 1\nduration = 1\n", "torque must be finite [N·m], got an integer"),
+    ("both.toml", "[[phases]]\ntorque = 1\ntorque_Nm = 2\nspeed = 1\nduration = 1\n", "phase 1: torque is given twice"),
+    ("motor.toml", "[motor]\nrated_torque = 1\n[[phases]]\ntorque = 1\nspeed = 1\nduration = 1\n",
+     "[motor] needs peak_torque, max_speed, inertia"),
+    ("motor2.toml", "[motor]\nrated_torque = 1\npeak_torque = 2\nmax_speed = 3000\ninertia = 1e-6\npower = 5\n"
+                    "[[phases]]\ntorque = 1\nspeed = 1\nduration = 1\n", "[motor] has unknown key(s) ['power']"),
+    ("motor3.toml", "[motor]\nrated_torque = 1\npeak_torque = 0.5\nmax_speed = 3000\ninertia = 1e-6\n"
+                    "[[phases]]\ntorque = 1\nspeed = 1\nduration = 1\n", "peak_torque must be >= rated_torque"),
+    ("missing.toml", None, "cannot read duty cycle TOML"),
+    ("d.xlsx", "", "suffix '.xlsx' is not supported"),
+])
+def test_bad_files_exit_2_with_a_message(tmp_path, name, text, message):
+    """Exit 2 and one line on standard error, never a traceback, run as the installed command would be."""
+    path = tmp_path / name
+    if text is not None:
+        path.write_text(text)
+    exe = subprocess.run([sys.executable, "-m", "csfmini.cli", "select", str(path)], capture_output=True, text=True)
+    assert exe.returncode == 2, exe.stderr
+    assert "Traceback" not in exe.stderr and exe.stderr.startswith("csfmini: error: ")
+    assert message in exe.stderr
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--load-factor", "5"], "load_factor must lie in [1, 3] (list 3), got 5.0"),
+    (["--life", "nan"], "required_life must be finite"),
+    (["--service-factor", "0.5"], "service_factor must be >= 1"),
+    (["--min-natural-frequency", "30"], "min_natural_frequency needs load_inertia"),
+])
+def test_bad_options_exit_2(files, capsys, argv, message):
+    assert main(["select", str(files / "d.toml"), *argv]) == 2
+    assert message in capsys.readouterr().err
+
+
+@pytest.fixture
+def captured(monkeypatch):
+    """Replace select() by a recorder: the options the CLI builds, and a one-row result."""
+    seen = {}
+
+    def fake_select(duty, options=None, **overrides):
+        seen["duty"], seen["options"], seen["overrides"] = duty, options, overrides
+        return pd.DataFrame({"code": ["CSF-8-100-1U"], "passes": [True]})
+
+    monkeypatch.setattr(cli, "select", fake_select)
+    return seen
+
+
+def test_defaults_come_from_selection_options(files, captured, capsys):
+    """No option written out again: without flags the CLI passes SelectionOptions() itself (static safety None: list 4)."""
+    assert main(["select", str(files / "d.toml")]) == 0
+    assert captured["options"] == SelectionOptions() and captured["overrides"] == {}
+    assert captured["options"].static_safety is None
+    help_text = cli._parser()._subparsers._group_actions[0].choices["select"].format_help()
+    assert f"(default {SelectionOptions().required_life:g})" in help_text
+
+
+def test_every_flag_sets_its_field(files, captured):
+    argv = ["--life", "20000", "--life-basis", "L50", "--motor-speed", "6000", "--models", "1U", "2XH-F",
+            "--load-factor", "1.5", "--static-safety", "2", "--high-accuracy", "--max-windup", "0.002",
+            "--service-factor", "1.2", "--temperature", "25", "--load-inertia", "0.02",
+            "--min-natural-frequency", "30", "--max-position-error", "0.001"]
+    assert main(["select", str(files / "d.toml"), *argv]) == 0
+    expected = SelectionOptions(required_life=20000, life_basis="L50", max_motor_speed=6000, models=("1U", "2XH-F"),
+                                load_factor=1.5, static_safety=2, high_accuracy=True, max_windup=0.002,
+                                service_factor=1.2, ambient_temperature=25, load_inertia=0.02,
+                                min_natural_frequency=30, max_position_error=0.001)
+    assert captured["options"] == expected
+
+
+def test_motor_table_goes_to_the_options(tmp_path, captured):
+    from csfmini.motor import Motor
+    p = tmp_path / "m.toml"
+    p.write_text('[motor]\nrated_torque = 0.0318\npeak_torque = 0.0955\nmax_speed = 5000\ninertia = 1.7e-7\nname = "10 W"\n'
+                 "[[phases]]\ntorque = 1\nspeed = 10\nduration = 1\n")
+    assert main(["select", str(p)]) == 0
+    assert captured["options"].motor == Motor(0.0318, 0.0955, 5000, 1.7e-7, name="10 W")
+    assert captured["duty"].n_phases == 1
+
+
+def test_motion_table_from_the_command_line(tmp_path, capsys):
+    """[motion] instead of [[phases]]: 90° in 0.3 s, dwell 0.5 s, J = 0.02 kg·m², friction 0.1 N·m gives
+    Tav 1.252 N·m and n_av 18.75 r/min (computed by hand in test_duty_motion.test_friction_by_hand)."""
+    p = tmp_path / "m.toml"
+    p.write_text("[motion]\nangle_deg = 90\nmove_time = 0.3\ndwell = 0.5\nload_inertia = 0.02\nfriction = 0.1\n")
+    assert main(["select", str(p), "--load-inertia", "0.02", "--min-natural-frequency", "30"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("<DutyCycle 4 phases, 0.8 s, Tav 1.252 N·m, Nav 18.75 r/min; from a motion profile>")
+
+
+def test_new_options_reach_select(files, capsys):
+    """--service-factor, --load-inertia, --min-natural-frequency and --max-position-error in a real selection."""
+    assert main(["select", str(files / "d.csv"), "--format", "json", "--service-factor", "1.5", "--load-inertia", "0.02",
+                 "--min-natural-frequency", "30", "--max-position-error", "0.01"]) in (0, 1)
+    data = json.loads(capsys.readouterr().out)
+    assert data["options"]["service_factor"] == 1.5 and data["options"]["max_position_error"] == 0.01
+    first = data["candidates"][0]
+    assert first["natural_frequency_limit"] == 30.0 and first["position_error_limit"] == 0.01
+
+
+def test_digitize_subcommand_calls_digitize_map(monkeypatch, capsys):
+    """`csfmini digitize ...` hands its arguments to csfmini.digitize_map (add_arguments, run); the digitizer's
+    own tests cover the command. Without the module it is a message and exit 2."""
+    import types
+    calls = {}
+    fake = types.SimpleNamespace(add_arguments=lambda p: p.add_argument("image"),
+                                 run=lambda args: calls.setdefault("image", args.image) and 3)
+    monkeypatch.setattr(cli, "digitize_map", fake)
+    assert main(["digitize", "figure.png"]) == 3 and calls == {"image": "figure.png"}
+    monkeypatch.setattr(cli, "digitize_map", None)
+    monkeypatch.setattr(cli, "_DIGITIZE_MISSING", "No module named 'PIL'", raising=False)
+    assert main(["digitize", "figure.png"]) == 2
+    assert "csfmini digitize is not available: No module named 'PIL'" in capsys.readouterr().err
