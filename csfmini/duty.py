@@ -402,7 +402,8 @@ class DutyCycle:
         if names is not None:
             if isinstance(names, (str, bytes)) or not isinstance(names, Iterable):
                 raise DutyCycleError(f"names must be a list of phase names, got {names!r}"[:200])
-            self._names = [x if type(x) is str else str(x) for x in names]
+            names = list(names)
+            self._names = names if set(map(type, names)) <= {str} else [x if type(x) is str else str(x) for x in names]
         given = {"torque": torque, "speed": speed, "duration": duration,
                  "radial_load": radial_load, "axial_load": axial_load, "acceleration": acceleration}
         label = self._label
