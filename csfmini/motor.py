@@ -380,7 +380,8 @@ def inertia_ratio(load_inertia, ratio, gear_inertia, motor_inertia=0.0):
 
 
 def motor_margins(motor: Motor, figures: dict) -> dict[str, np.ndarray]:
-    """Margins of a motor against the motor figures, decided on the pessimistic ones.
+    """Margins of a motor against the motor figures, decided on the pessimistic ones (the
+    efficiency curves of the catalog, p. 15-16, are estimates with an uncertainty band).
 
     ``motor_rms_torque`` = rated / rms - 1, ``motor_peak_torque`` = peak / peak - 1,
     ``motor_speed`` = max speed / top speed - 1 (>= 0 passes; NaN where a figure is unavailable).
@@ -474,7 +475,14 @@ class MotorDuty:
         return float(self._figures["max_speed"][0])
 
     def figures(self) -> dict:
-        """The figures as :func:`motor_figures` gives them (arrays of one variant)."""
+        """The figures as :func:`motor_figures` gives them (arrays of one variant).
+
+        Examples
+        --------
+        >>> d = type("D", (), dict(torque=[1.0], speed=[10.0], duration=[1.0], acceleration=None))()
+        >>> sorted(motor_duty(11, 100, 1.2e-6, d, efficiency=1.0).figures())[:2]
+        ['max_speed', 'max_speed_pessimistic']
+        """
         return dict(self._figures)
 
     def inertia_ratio(self, load_inertia) -> float:
