@@ -73,5 +73,12 @@ if mathjax_dir() is None:
     raise RuntimeError("no local MathJax: pip install jupyter-server-mathjax (make docs does), "
                        "or apt-get install libjs-mathjax; the site must not load it from a CDN")
 mathjax_path = "mathjax/MathJax.js?config=TeX-AMS-MML_HTMLorMML-full"
-mathjax2_config = {"tex2jax": {"inlineMath": [["\\(", "\\)"]], "displayMath": [["\\[", "\\]"]],
-                               "processEscapes": True}}
+mathjax2_config = {
+    # myst-nb marks each notebook's section tex2jax_ignore (so a $ in an output stays a $); Sphinx's
+    # math nodes carry the class "math", which is processed all the same (as Sphinx does for MathJax 3)
+    "tex2jax": {"inlineMath": [["\\(", "\\)"]], "displayMath": [["\\[", "\\]"]], "processEscapes": True,
+                "processClass": "tex2jax_process|mathjax_process|math"},
+    # the wheel ships the STIX-Web fonts only (as Jupyter configures it)
+    "HTML-CSS": {"availableFonts": [], "webFont": "STIX-Web", "imageFont": None, "preferredFont": None},
+    "SVG": {"font": "STIX-Web"},
+}

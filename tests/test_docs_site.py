@@ -115,7 +115,7 @@ def test_landing_page(site, tmp_path):
     notebooks = sorted(p.stem for p in (ROOT / "notebooks").glob("*.ipynb"))
     links = page.eval_on_selector_all("article a.reference.internal", "els => els.map(e => e.getAttribute('href'))")
     for stem in notebooks:
-        assert f"notebooks/{stem}.html" in links, stem
+        assert f"notebooks/{stem}.html" in links, f"{stem} is not on the site: rebuild it (make docs)"
     for name in ("api.html", "data.html", "errata.html", "provenance.html"):
         assert name in links
     page.screenshot(path=str(screenshot_dir(tmp_path) / "docs_landing.png"))
@@ -149,6 +149,8 @@ def test_selection_notebook_page_shows_its_figure(site, tmp_path):
     page.locator("h1").first.wait_for()
     widths = _images_loaded(page)
     assert widths and all(w > 0 for w in widths), widths
+    if page.locator("article .math").count():  # its equations, typeset by the local MathJax
+        page.locator("article .MathJax_CHTML, article .MathJax, article mjx-container").first.wait_for(timeout=30_000)
     page.screenshot(path=str(screenshot_dir(tmp_path) / "docs_selection_notebook.png"))
     assert outside == []
 
