@@ -486,7 +486,8 @@ class MotionPhases(NamedTuple):
     acceleration : numpy.ndarray
         Average output acceleration of each phase [rad/s²] (nonzero in the accelerating phases).
     names : list of str
-        Phase names (the profile's piece, with "k/N" where a varying torque was subdivided).
+        Phase names: the profile's piece, with "k/N" where a varying torque was subdivided (the
+        phases of a sampled trajectory all carry its name).
     peak_torque : float
         Largest |output torque| of the motion [N·m], from the fine evaluation (the ramp peaks).
     max_speed : float
@@ -712,10 +713,11 @@ def phases_from_motion(profile: MotionProfile, load_inertia, *, friction_torque=
     with np.errstate(invalid="ignore", divide="ignore"):
         cube_mean = np.sign(mean) * np.cbrt(cube / Wg)
     Tg = np.where(Wg > 0, cube_mean, mean)
-    names = []  # the groups are in piece order: name each piece's groups "k/m" when there are several
+    names = []  # the groups are in piece order: an analytic piece's sub-phases are "k/m", a trajectory's keep its name
     for k, m in enumerate(np.bincount(ids[first].astype(np.intp), minlength=len(pieces)).tolist()):
         name = pieces[k].name
-        names += [name] if m == 1 else [f"{name} {i}/{m}" for i in range(1, m + 1)]
+        sampled = isinstance(pieces[k], _Samples)
+        names += [name] * m if (m == 1 or sampled) else [f"{name} {i}/{m}" for i in range(1, m + 1)]
     max_speed = float(np.abs(profile.velocity).max()) / RPM
     for pc in pieces:  # the exact extreme speed of the analytic pieces (their arrays are sampled)
         if isinstance(pc, _Poly):
