@@ -452,11 +452,17 @@ class DutyCycle:
         if self.oscillation is not None and not self.has_bearing_loads:
             raise DutyCycleError("oscillation is given but no bearing loads: give radial_load and/or axial_load")
         m = self.momentary
-        if m is not None:
-            for load, arm in (("radial_load", "radial_arm"), ("axial_load", "axial_arm")):
-                if getattr(m, load) is not None and getattr(self, arm) is None:
-                    raise DutyCycleError(f"momentary: {load} is given but the duty cycle has no {arm} [m]; "
-                                         f"give {arm} (the moment arm of the load, figure 5)")
+        for load, arm in (("radial_load", "radial_arm"), ("axial_load", "axial_arm")):
+            if m is not None and getattr(m, load) is not None and getattr(self, arm) is None:
+                raise DutyCycleError(f"momentary: {load} is given but the duty cycle has no {arm} [m]; "
+                                     f"give {arm} (the moment arm of the load, figure 5)")
+            loads = [] if getattr(self, load) is None else [float(getattr(self, load).max())]
+            if m is not None and getattr(m, load) is not None:
+                loads.append(getattr(m, load))
+            peak = max(loads, default=0.0)
+            if getattr(self, arm) is not None and not math.isfinite(peak * getattr(self, arm)):
+                raise DutyCycleError(f"{arm}: the moment {load} × {arm} of equation 17 is not finite "
+                                     f"({peak:g} N × {getattr(self, arm):g} m); the values are too large for double precision")
         self.motion = None
 
     def _label(self, i: int) -> str:

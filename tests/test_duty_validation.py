@@ -188,3 +188,12 @@ def test_arrays_are_copies():
     d = DutyCycle(T, [10, 20], [1, 1])
     T[0] = 99.0
     assert d.torque.tolist() == [1.0, 2.0]
+
+
+def test_overflowing_moment_is_refused():
+    """Mmax = Fr (Lr + R) + Fa La (equation 17): 1e200 N on a 1e200 m arm is 1e400 N·m; an impact's 1e300 N
+    on a 1e10 m arm is 1e310 N·m."""
+    with pytest.raises(DutyCycleError, match=r"radial_arm: the moment radial_load × radial_arm of equation 17 is not finite"):
+        DutyCycle([1.0], [10.0], [1.0], radial_load=[1e200], radial_arm=1e200)
+    with pytest.raises(DutyCycleError, match=r"axial_arm: the moment axial_load × axial_arm"):
+        DutyCycle([1.0], [10.0], [1.0], axial_load=[1.0], axial_arm=1e10, momentary=Momentary(8, 60, 0.05, axial_load=1e300))
