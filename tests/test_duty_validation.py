@@ -191,9 +191,9 @@ def test_arrays_are_copies():
 
 
 def test_overflowing_moment_is_refused():
-    """Mmax = Fr (Lr + R) + Fa La (equation 17): 1e200 N on a 1e200 m arm is 1e400 N·m; an impact's 1e300 N
+    """Mmax = Fr (Lr + R) + Fa La (equation 17): 1e80 N on a 1e250 m arm is 1e330 N·m; an impact's 1e300 N
     on a 1e10 m arm is 1e310 N·m."""
     with pytest.raises(DutyCycleError, match=r"radial_arm: the moment radial_load × radial_arm of equation 17 is not finite"):
-        DutyCycle([1.0], [10.0], [1.0], radial_load=[1e200], radial_arm=1e200)
+        DutyCycle([1.0], [10.0], [1.0], radial_load=[1e80], radial_arm=1e250)
     with pytest.raises(DutyCycleError, match=r"axial_arm: the moment axial_load × axial_arm"):
         DutyCycle([1.0], [10.0], [1.0], axial_load=[1.0], axial_arm=1e10, momentary=Momentary(8, 60, 0.05, axial_load=1e300))
