@@ -12,7 +12,11 @@ torque, inside η in the others. ``s`` is the sign of T_out (of the speed when T
 is the gear's moment of inertia at the input (Table 2), J_motor the rotor's, and α_out the
 phase's average output acceleration. Where the load drives the motor (braking), the forward
 efficiency is used, which overstates the motor torque: the catalog gives no backdriving
-efficiency.
+efficiency. With the curves, input speeds below their range (a dwell, 0 r/min, included: it
+gets the no-load running torque at the lowest speed) are taken at the lowest speed, and output
+torques below the Ke curve's range at its lowest α: both conservative, as the input torque falls
+with speed and rises with load. Above the curves' highest speed the motor torque is unavailable
+(NaN, with a note), never a clamped number.
 
 The curves are estimates (±5 efficiency points, ±50 % no-load torque in the default data), so
 each motor figure comes at the nominal curve and at the pessimistic end of the band (η - u,

@@ -232,3 +232,27 @@ def test_brake_stop_by_hand():
         brake_stop(2.0, 0.0, 0.05)
     with pytest.raises(InvalidInputError, match="brake_torque must be > 0"):
         brake_stop(0.0, 30.0, 0.05)
+
+
+from hypothesis import given, settings, strategies as st
+
+
+@settings(max_examples=60, deadline=None)
+@given(angle=st.floats(0.05, 10.0), sign=st.sampled_from([1.0, -1.0]), move_time=st.floats(0.05, 5.0),
+       fraction=st.floats(0.02, 0.5), dwell=st.floats(0.0, 2.0), shape=st.sampled_from(["trapezoid", "s-curve"]),
+       inertia=st.floats(0.0, 0.1), friction=st.floats(0.0, 1.0), back=st.booleans())
+def test_phases_keep_travel_time_and_peaks(angle, sign, move_time, fraction, dwell, shape, inertia, friction, back):
+    """Whatever the move: the phases' Σ|n|·t is the travel, Σt the motion's duration, the move ends
+    at its target at rest, and the peak torque is J·α_max + friction."""
+    m = MotionProfile.point_to_point(sign * angle, move_time, dwell=dwell, accel_fraction=fraction, shape=shape,
+                                     return_move=back)
+    ph = phases_from_motion(m, inertia, friction_torque=friction)
+    travel = (np.abs(ph.speed) * ph.duration).sum() * RPM
+    assert travel == pytest.approx(angle * (2 if back else 1), rel=1e-9)
+    assert ph.duration.sum() == pytest.approx(m.duration, rel=1e-12)
+    assert m.position[-1] == pytest.approx(0.0 if back else sign * angle, abs=1e-9 * angle)
+    ta = fraction * move_time
+    w = angle / (move_time - ta)
+    a_max = w / ta if shape == "trapezoid" else w / (ta - ta / 4)
+    assert ph.peak_torque == pytest.approx(inertia * a_max + friction, rel=1e-9, abs=1e-12)
+    assert ph.max_speed * RPM == pytest.approx(w, rel=1e-9)
