@@ -538,6 +538,10 @@ def trace_color(image, color, calibration: Calibration, tolerance: float = 0.15,
     rows = np.arange(match.shape[0], dtype=float)[:, None]
     wsum = weight.sum(axis=0)
     cols = np.nonzero(wsum > 0)[0]
+    # the line caps and JPEG ringing at both ends: drop half a line width plus a column there
+    trim = int(np.ceil(float(np.median(wsum[cols])) / 2)) + 1 if len(cols) else 0
+    if len(cols) > 4 * trim + 4:
+        cols = cols[(cols >= cols[0] + trim) & (cols <= cols[-1] - trim)]
     centre = (weight[:, cols] * rows).sum(axis=0) / wsum[cols]
     pixels = np.column_stack([cols + ox, centre + oy]).astype(float)
     values = calibration.to_data(pixels)

@@ -372,8 +372,12 @@ class _Scene:
     """What every trace on one image and colour shares: ink, grid, text."""
 
     def __init__(self, image, calibration, color, tolerance, min_fraction, max_text):
+        from .digitize import parse_color
+
         self.image = _rgb(image)
         self.H, self.W = self.image.shape[:2]
+        self.calibration, self.min_fraction, self._frame = calibration, min_fraction, None
+        self.dark = float(np.max(parse_color(color))) < 0.25
         self.a = coverage(self.image, color, tolerance, _checked=True)
         if calibration is None:  # no axis directions: no grid to remove
             self.grid = {"horizontal": [], "vertical": [], "normal_h": np.array([0.0, 1.0]), "normal_v": np.array([1.0, 0.0]),
@@ -406,6 +410,18 @@ class _Scene:
     def h_bands(self, c: float) -> list[tuple[float, float]]:
         """Row intervals of the horizontal grid lines in column c."""
         return list(zip(self.band_top[:, c].tolist(), self.band_bot[:, c].tolist()))
+
+    def inside_frame(self, c: float, r: float, margin: float = 0.0) -> bool:
+        """Between the outermost vertical lines (the frame) and ``margin`` [px] clear of them."""
+        if self._frame is None:  # the frame in black, whatever the curve's colour (found once, when first asked)
+            vb = self.vb
+            if self.calibration is not None and not self.dark:
+                g = grid_lines(self.image, self.calibration, "black", tolerance=0.3, min_fraction=self.min_fraction)
+                vb = g.get("_vertical_bounds", [])
+            self._frame = (min(lo for lo, _ in vb), max(hi for _, hi in vb)) if len(vb) >= 2 else (-np.inf, np.inf)
+        nx, ny = self.nv
+        s = c * nx + r * ny
+        return self._frame[0] + margin < s < self._frame[1] - margin
 
     def in_v_band(self, c: float, r: float, margin: float) -> bool:
         nx, ny = self.nv
@@ -527,9 +543,9 @@ def _walk(scene: _Scene, start: list, direction: int, width_v: float, max_gap: i
     """Accepted (column, centre, ink) going one way from the seed's points."""
     pts = list(start)
     c = pts[-1][0]
-    gap = 0
-    merged_from = None
+    gap = merged = 0
     stopped = None
+    suspect, tentative = False, []
     while True:
         c += direction
         if not (0 <= c < scene.W):
@@ -547,17 +563,24 @@ def _walk(scene: _Scene, start: list, direction: int, width_v: float, max_gap: i
             break
         m, why = _measure(scene, c, pred, wv, allow)
         if m is not None:
+            if suspect or tentative:  # beside a merge: believe it only after four clean columns in a row
+                tentative.append((c, m[0], m[1]))
+                if len(tentative) >= 4:
+                    pts.extend(tentative)
+                    tentative, suspect, gap, merged = [], False, 0, 0
+                continue
             pts.append((c, m[0], m[1]))
-            gap, merged_from = 0, None
+            gap = merged = 0
             continue
-        gap += 1
-        if why == "merged" and merged_from is None:
-            merged_from = c
-        if why == "empty":
-            merged_from = None if gap > max_gap // 2 else merged_from
+        gap += 1 + len(tentative)
+        tentative = []
+        if why == "merged":
+            # right where the clean curve ends, and inside the frame (beyond it are tick labels)
+            merged += 1 if gap <= max(10, 3 * width_v) and scene.inside_frame(c, pred, 3 * wv) else 0
+            suspect = True
         if gap > max_gap:
-            if merged_from is not None:
-                stopped = merged_from
+            if merged:  # the clean curve ran into ink that is not the curve alone: it merges with something
+                stopped = int(pts[-1][0] + direction)
             break
     return pts[len(start):], stopped
 
@@ -609,6 +632,10 @@ def _seed_color(image: np.ndarray, seed) -> np.ndarray:
         DigitizeError, _ = _errors()
         raise DigitizeError(f"seed (column, row) = ({seed[0]}, {seed[1]}) must lie inside the image {img.shape[1]} x {img.shape[0]} px")
     d = np.linalg.norm(patch - background_color(img, True), axis=1)
+    if d.max() < 0.15:
+        DigitizeError, _ = _errors()
+        raise DigitizeError(f"seed ({float(seed[0]):.0f}, {float(seed[1]):.0f}) lies on the paper: no ink within 3 px; "
+                            "click on the curve itself (or give color=)")
     far = patch[d >= d.max() - 0.05]
     return far.mean(axis=0)
 
@@ -620,24 +647,24 @@ def _scene_for(image, calibration, seed, color, tolerance, min_fraction, max_tex
 
 def _trace(scene: _Scene, calibration, seed, max_gap: int | None):
     c0, r0, ink0 = _seed_point(scene, seed)
-    # the width and slope at the seed, from the clean columns beside it
+    # the width and slope at the seed, from the clean columns beside it (a dash end or a cap has less ink)
     near = [(c0, r0, ink0)]
-    for dc in (-6, -4, -2, 2, 4, 6):
-        if 0 <= c0 + dc < scene.W:
-            m, _ = _measure(scene, c0 + dc, r0, None, 4.0)
+    for dc in range(-8, 9):
+        if dc and 0 <= c0 + dc < scene.W:
+            m, _ = _measure(scene, c0 + dc, r0 + 0.0, None, 4.0 + 0.3 * abs(dc))
             if m is not None:
                 near.append((c0 + dc, m[0], m[1]))
-    near.sort()
+    inks = np.array([p[2] for p in near])
+    typical = float(np.median(inks))
+    near = sorted(p for p in near if abs(p[2] - typical) <= 0.2 * typical)
     arr = np.array(near, float)
     slope0 = float(np.polyfit(arr[:, 0], arr[:, 1], 1)[0]) if len(arr) >= 3 else 0.0
-    width = float(np.median(arr[:, 2])) / np.sqrt(1 + slope0 ** 2)
+    width = typical / np.sqrt(1 + slope0 ** 2)
     scene.clean(width)
     gap = int(max(40, 0.05 * scene.W)) if max_gap is None else int(max_gap)
-    start = [p for p in near if p[0] == c0]
-    right, stop_r = _walk(scene, start, +1, width, gap, slope0)
-    left_start = sorted(start + right[:12], key=lambda p: -p[0])
-    left, stop_l = _walk(scene, left_start, -1, width, gap, slope0)
-    pts = sorted(left[::-1] + start + right)
+    right, stop_r = _walk(scene, near, +1, width, gap, slope0)
+    left, stop_l = _walk(scene, near[::-1] if not right else (near + right[:12])[::-1], -1, width, gap, slope0)
+    pts = sorted(left[::-1] + near + right)
     arr = np.array(pts, float)
     # drop islands (a few accepted columns alone between gaps: glyph strokes, not the curve)
     if len(arr) > 1:
