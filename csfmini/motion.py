@@ -630,8 +630,8 @@ def phases_from_motion(profile: MotionProfile, load_inertia, *, friction_torque=
         A constant torque [N·m], or a function ``f(t [s], θ [rad], ω [rad/s]) -> torque [N·m]``
         (called with arrays; a function of scalars is called point by point).
     tolerance : float, optional
-        Relative convergence of Tav, Nav and rms torque, and the merge width, in (0, 0.1];
-        default 0.1 %.
+        Relative convergence of Tav, Nav and rms torque, and the merge width, a fraction in
+        (0, 0.1]; default 0.001 (0.1 %).
 
     Returns
     -------
