@@ -63,6 +63,8 @@ OPTIONS = {
     "--load-inertia": ("load_inertia", float, "load inertia at the output [kg·m²]"),
     "--min-natural-frequency": ("min_natural_frequency", float, "lowest allowed natural frequency [Hz]"),
     "--max-position-error": ("max_position_error", float, "allowed position error of the output [rad]"),
+    "--max-inertia-ratio": ("max_inertia_ratio", float, "upper limit of J_load / (R² (J_motor + J_gear)), with a [motor]"),
+    "--efficiency": ("efficiency", float, "a fixed efficiency (fraction) for the motor checks instead of the curves"),
 }
 INPUT_ERRORS = (ValueError, CatalogError, KeyError, OSError, OverflowError, RecursionError, TypeError)
 
@@ -75,7 +77,8 @@ def _parser() -> argparse.ArgumentParser:
     defaults = SelectionOptions()
     for flag, (field, kind, meaning) in OPTIONS.items():
         default = getattr(defaults, field)
-        shown = f" (default {default:g})" if isinstance(default, float) else ""
+        shown = (f" (default {default:g})" if isinstance(default, float)
+                 else f" (default {default})" if isinstance(default, str) else "")
         kw = dict(dest=field, default=argparse.SUPPRESS, help=meaning + shown)
         if kind is bool:
             s.add_argument(flag, action="store_true", **kw)

@@ -128,18 +128,21 @@ def test_defaults_come_from_selection_options(files, captured, capsys):
     assert captured["options"].static_safety is None
     help_text = cli._parser()._subparsers._group_actions[0].choices["select"].format_help()
     assert f"(default {SelectionOptions().required_life:g})" in help_text
+    assert f"(default {SelectionOptions().life_basis})" in help_text
 
 
 def test_every_flag_sets_its_field(files, captured):
     argv = ["--life", "20000", "--life-basis", "L50", "--motor-speed", "6000", "--models", "1U", "2XH-F",
             "--load-factor", "1.5", "--static-safety", "2", "--high-accuracy", "--max-windup", "0.002",
             "--service-factor", "1.2", "--temperature", "25", "--load-inertia", "0.02",
-            "--min-natural-frequency", "30", "--max-position-error", "0.001"]
+            "--min-natural-frequency", "30", "--max-position-error", "0.001", "--max-inertia-ratio", "5",
+            "--efficiency", "0.8"]
     assert main(["select", str(files / "d.toml"), *argv]) == 0
     expected = SelectionOptions(required_life=20000, life_basis="L50", max_motor_speed=6000, models=("1U", "2XH-F"),
                                 load_factor=1.5, static_safety=2, high_accuracy=True, max_windup=0.002,
                                 service_factor=1.2, ambient_temperature=25, load_inertia=0.02,
-                                min_natural_frequency=30, max_position_error=0.001)
+                                min_natural_frequency=30, max_position_error=0.001, max_inertia_ratio=5,
+                                efficiency=0.8)
     assert captured["options"] == expected
 
 
