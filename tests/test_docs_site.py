@@ -62,7 +62,7 @@ def test_api_reference_lists_every_public_name_once():
     import csfmini
 
     text = csfmini_docs.api_rst()
-    documented = re.findall(r"^\.\. (?:auto(?:function|class|exception)|py:data):: csfmini\.(\w+)$", text, re.M)
+    documented = re.findall(r"^\.\. (?:auto(?:function|class|exception|module)|py:data):: csfmini\.(\w+)$", text, re.M)
     assert sorted(documented) == sorted(csfmini.__all__)
     # grouped by the README's table: the first group is the README's first module that exports names
     first = csfmini_docs.readme_groups()[0][0][0]

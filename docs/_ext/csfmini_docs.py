@@ -135,7 +135,8 @@ def api_rst() -> str:
 
     lines = ["Every name below is importable from ``csfmini`` itself. Contents:", ""]
     for title, _, names in sections:
-        lines.append(f"- `{title}`_: " + ", ".join(f":py:obj:`~csfmini.{n}`" for n in names))
+        lines.append(f"- `{title}`_: " + ", ".join(f":py:obj:`~csfmini.{n}`" if not inspect.ismodule(getattr(csfmini, n))
+                                                  else f":py:mod:`{getattr(csfmini, n).__name__}`" for n in names))
     lines.append("")
     for title, description, names in sections:
         lines += _title(title, "-")
@@ -146,9 +147,7 @@ def api_rst() -> str:
             obj = getattr(csfmini, name)
             kind = _kind(obj)
             if kind == "module":
-                lines += [f".. automodule:: {obj.__name__}", "   :members:", "   :no-index:", ""]
-                lines += [f".. py:data:: csfmini.{name}", "   :no-index-entry:", "",
-                          f"   The module :py:mod:`{obj.__name__}`, documented above.", ""]
+                lines += [f".. automodule:: {obj.__name__}", "   :members:", ""]
             elif kind in ("class", "exception"):
                 lines += [f".. auto{kind}:: csfmini.{name}", "   :members:", "   :show-inheritance:", ""]
             elif kind == "function":
