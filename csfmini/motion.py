@@ -338,7 +338,9 @@ class MotionProfile:
     def __add__(self, other: "MotionProfile") -> "MotionProfile":
         """The motion ``other`` after this one: shifted to start at this one's end time and angle.
 
-        The velocity must be continuous at the joint (a step would need an infinite torque).
+        The velocity must be continuous at the joint (a step would need an infinite torque): within
+        1e-6 of the top speed, or 0.1 % where a sampled trajectory's end velocity is a finite
+        difference.
         """
         if not isinstance(other, MotionProfile):
             return NotImplemented
@@ -346,7 +348,9 @@ class MotionProfile:
         p0 = other._pieces[0].position if isinstance(other._pieces[0], _Poly) else float(other._pieces[0].position[0])
         v0 = other._pieces[0].velocity if isinstance(other._pieces[0], _Poly) else float(other._pieces[0].velocity[0])
         scale = max(float(np.abs(self.velocity).max()), float(np.abs(other.velocity).max()), 1e-9)
-        if abs(v0 - v_end) > 1e-6 * scale + 1e-9:
+        # a sampled end's velocity is a finite difference: allow 0.1 % of the top speed there
+        sampled = isinstance(self._pieces[-1], _Samples) or isinstance(other._pieces[0], _Samples)
+        if abs(v0 - v_end) > (1e-3 if sampled else 1e-6) * scale + 1e-9:
             raise MotionError(
                 f"the velocity jumps at the joint of the motions, from {v_end:g} to {v0:g} rad/s: "
                 "a step in velocity needs an infinite torque; join motions that end and start at one speed"

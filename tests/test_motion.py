@@ -156,6 +156,14 @@ def test_return_move_and_concatenation():
     with pytest.raises(MotionError, match="velocity jumps at the joint"):
         moving + MotionProfile.point_to_point(1.0, 0.3)
     assert (moving + MotionProfile.from_samples(t, 2.0 * t)).duration == 2.0
+    # a sampled move that ends at rest (its last finite difference is not quite 0) joins a move
+    ts = np.linspace(0.0, 0.3, 3001)
+    exact = MotionProfile.point_to_point(1.0, 0.3)
+    edges = np.cumsum([0.0] + [pc.duration for pc in exact._pieces])
+    xs = np.concatenate([pc.at(ts[(ts >= a) & (ts < b)] - a)[0] for pc, a, b in zip(exact._pieces, edges[:-1], edges[1:])]
+                        + [[1.0]])
+    joined = MotionProfile.from_samples(ts, xs) + MotionProfile.point_to_point(-1.0, 0.3)
+    assert abs(joined.position[-1]) < 1e-9 and round(joined.duration, 12) == 0.6
 
 
 def test_frame_and_plot():
