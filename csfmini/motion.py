@@ -26,7 +26,7 @@ import pandas as pd
 from ._validate import as_array, choice, result
 from .errors import InvalidInputError
 
-__all__ = ["MotionError", "MotionProfile", "MotionPhases", "SHAPES", "phases_from_motion", "brake_stop"]
+__all__ = ["MotionError", "MotionProfile", "MotionPhases", "SHAPES", "phases_from_motion", "phase_peak_speed", "brake_stop"]
 
 SHAPES = ("trapezoid", "s-curve")
 RPM = 2.0 * math.pi / 60.0  #: one r/min [rad/s]: the speeds of a duty are in r/min, the profile's in rad/s
@@ -730,6 +730,46 @@ def phases_from_motion(profile: MotionProfile, load_inertia, *, friction_torque=
                 om.append(abs(float(pc.at(-pc.acceleration / pc.jerk)[1])))
             max_speed = max(max_speed, max(om) / RPM)
     return MotionPhases(_frozen(Tg), _frozen(X / D / RPM), _frozen(D), _frozen(V / D), names, peak, max_speed)
+
+
+def phase_peak_speed(speed, duration, acceleration):
+    """Largest |output speed| within each phase [r/min]: its average plus |α|·t/2.
+
+    A phase of the catalog's convention (p. 09) carries its average speed; a ramp of constant
+    acceleration α over t runs from n̄ - α·t/2 to n̄ + α·t/2, so its top speed is twice the
+    average of a ramp from rest. Use it, not the average, against a speed limit (the
+    maximum input speed of Table 2, a motor's maximum speed).
+
+    Parameters
+    ----------
+    speed : array_like
+        Average output speed of each phase [r/min].
+    duration : array_like
+        Phase duration [s], >= 0.
+    acceleration : array_like
+        Average output acceleration of each phase [rad/s²].
+
+    Returns
+    -------
+    float or numpy.ndarray
+        [r/min], one per phase.
+
+    Examples
+    --------
+    A ramp from rest to 300 r/min (31.42 rad/s) in 0.1 s averages 150 r/min:
+
+    >>> round(phase_peak_speed(150.0, 0.1, 314.159), 1)
+    300.0
+    """
+    n = as_array("speed", speed, "r/min")
+    t = as_array("duration", duration, "s", "nonnegative")
+    a = as_array("acceleration", acceleration, "rad/s^2")
+    try:
+        n, t, a = np.broadcast_arrays(n, t, a)
+    except ValueError:
+        raise InvalidInputError(f"speed, duration and acceleration cannot be broadcast together: shapes "
+                                f"{np.shape(n)}, {np.shape(t)}, {np.shape(a)}") from None
+    return result(np.abs(n) + np.abs(a) * t / 2 / RPM)
 
 
 def brake_stop(brake_torque, speed, load_inertia, *, friction_torque=0.0, reflected_inertia=0.0):

@@ -240,7 +240,7 @@ def _kernel(size, ratio, gear_inertia, torque, speed, duration, acceleration, mo
     Tm = s * Tg + inertial
     Tm_p = s * Tg_p + inertial
     # the largest speed within a phase of constant acceleration: its average + |α| t / 2
-    peak_speed = (np.abs(speed) + np.abs(acceleration) * duration / 2 / RPM)[None, :] * R
+    peak_speed = (np.abs(speed) + np.abs(acceleration) * duration / 2 / RPM)[None, :] * R  # motion.phase_peak_speed
     return n_in, Tm, Tm_p, peak_speed, notes
 
 

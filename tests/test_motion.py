@@ -10,7 +10,8 @@ from scipy import integrate
 
 from csfmini.errors import InvalidInputError
 from csfmini.life import average_load_torque, average_output_speed
-from csfmini.motion import RPM, MotionError, MotionPhases, MotionProfile, brake_stop, phases_from_motion
+from csfmini.motion import (RPM, MotionError, MotionPhases, MotionProfile, brake_stop, phase_peak_speed,
+                            phases_from_motion)
 
 
 def test_trapezoid_tav_and_nav_by_hand():
@@ -40,11 +41,16 @@ def test_trapezoid_tav_and_nav_by_hand():
 
 
 def test_triangle_profile():
-    """accel_fraction 0.5: no run phase; ω = 1 / (0.2 - 0.1) = 10 rad/s, α = 100 rad/s²."""
+    """accel_fraction 0.5: no run phase; ω = 1 / (0.2 - 0.1) = 10 rad/s, α = 100 rad/s². The
+    phases average 5 rad/s; their top speed is 5 + 100·0.1/2 = 10 rad/s."""
     ph = phases_from_motion(MotionProfile.point_to_point(1.0, 0.2, accel_fraction=0.5), 0.001)
     assert ph.names == ["accelerate", "decelerate"]
     np.testing.assert_allclose(ph.torque, [0.1, -0.1])
     np.testing.assert_allclose(ph.max_speed * RPM, 10.0)
+    np.testing.assert_allclose(ph.speed * RPM, [5.0, 5.0])
+    np.testing.assert_allclose(phase_peak_speed(ph.speed, ph.duration, ph.acceleration) * RPM, [10.0, 10.0])
+    with pytest.raises(InvalidInputError, match="duration must be >= 0"):
+        phase_peak_speed(10.0, -1.0, 0.0)
 
 
 def test_s_curve_is_jerk_limited():
