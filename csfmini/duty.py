@@ -21,6 +21,7 @@ from __future__ import annotations
 import csv
 import math
 import numbers
+import re
 import tomllib
 import warnings
 from dataclasses import dataclass
@@ -819,7 +820,19 @@ class DutyCycle:
                     raw = raw.item() if isinstance(raw, np.generic) else raw
                     raise DutyCycleError(f"{label}, line {_data_line(path, j)}: column {c} must be a number, got {raw!r}")
                 frame[c] = values
-        return cls.from_frame(frame, **kwargs)
+        try:
+            return cls.from_frame(frame, **kwargs)
+        except DutyCycleError as exc:
+            match = re.match(r"phase (\d+)\b", str(exc))
+            if match is None:
+                raise
+            rows = np.arange(len(frame))
+            if "kind" in frame:
+                kinds = frame["kind"].to_numpy(dtype=object)
+                rows = rows[[not (isinstance(k, str) and k.strip().lower() == "momentary") for k in kinds]]
+            k = int(match.group(1)) - 1
+            line = _data_line(path, int(rows[k])) if k < len(rows) else -1
+            raise DutyCycleError(f"{label}, line {line}: {exc}") from None
 
     @classmethod
     def from_dict(cls, data: Mapping[str, Any], *, source: str = "the duty cycle", **kwargs) -> "DutyCycle":

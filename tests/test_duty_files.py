@@ -174,3 +174,12 @@ def test_from_dict_takes_a_parsed_document():
         DutyCycle.from_dict({"phases": [], "motion": {}})
     with pytest.raises(DutyCycleError, match=r"radial_arm is given both in the file and as an argument"):
         DutyCycle.from_dict({"phases": [{"torque": 2.0, "speed": 30, "duration": 1.0}], "radial_arm": 0.01}, radial_arm=0.02)
+
+
+def test_csv_value_errors_name_the_line(tmp_path):
+    """A bad value in a CSV names its line as well as the phase (comments, blank lines and the momentary row counted)."""
+    p = tmp_path / "d.csv"
+    p.write_text("# duty\nname,torque_Nm,speed_rpm,duration_s,kind,occurrences\nstop,8,60,0.05,momentary,100\n"
+                 "a,1.0,30,0.1,phase,\n\nb,1.0,60,-0.4,phase,\n")
+    with pytest.raises(DutyCycleError, match=r"duty cycle CSV '.*d.csv', line 6: phase 2 \('b'\): duration must be >= 0 \[s\], got -0.4"):
+        DutyCycle.from_csv(p)
