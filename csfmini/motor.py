@@ -13,10 +13,11 @@ is the gear's moment of inertia at the input (Table 2), J_motor the rotor's, and
 phase's average output acceleration. Where the load drives the motor (braking), the forward
 efficiency is used, which overstates the motor torque: the catalog gives no backdriving
 efficiency. With the curves, input speeds below their range (a dwell, 0 r/min, included: it
-gets the no-load running torque at the lowest speed) are taken at the lowest speed, and output
-torques below the Ke curve's range at its lowest α: both conservative, as the input torque falls
-with speed and rises with load. Above the curves' highest speed the motor torque is unavailable
-(NaN, with a note), never a clamped number.
+gets the no-load running torque at the lowest speed) are taken at the lowest speed, conservative
+as the input torque rises with speed; output torques below the Ke curve's range (light loads,
+the friction of a run) get the larger of the input torque at the curve's lowest α and the
+no-load running torque, the two ends of the gap the curves leave. Above the curves' highest
+speed the motor torque is unavailable (NaN, with a note), never a clamped number.
 
 The curves are estimates (±5 efficiency points, ±50 % no-load torque in the default data), so
 each motor figure comes at the nominal curve and at the pessimistic end of the band (η - u,
@@ -152,10 +153,12 @@ def _variant_rows(cs, size: tuple, ratio: tuple) -> tuple[np.ndarray, np.ndarray
     return rows[key]
 
 
-def _input_torque_band(cs, v, T, n, temp):
+def _input_torque_band(cs, v, T, n, temp, light):
     """efficiency.input_torque, nominal and pessimistic, from one evaluation of the curves and their
     uncertainty (the efficiency module's kernels): |T| / (R η) and |T| / (R (η - u)) where T > 0,
-    T_nl and T_nl + u where T = 0. tests/test_motor.py checks it against input_torque."""
+    T_nl and T_nl + u where T = 0 (tests/test_motor.py checks it against input_torque). Where
+    ``light`` (T raised to Ke's lowest α), the larger of that and the no-load value: the input
+    torque between no load and the curve's first point is not known, either end may be larger."""
     loaded = T > 0
     nominal, pessimistic = np.empty(T.shape), np.empty(T.shape)
     tt = np.full(int(loaded.sum()), temp)
@@ -168,20 +171,21 @@ def _input_torque_band(cs, v, T, n, temp):
                                   "uncertainty is too large for a pessimistic input torque")
         nominal[loaded] = T[loaded] / (R * eta)
         pessimistic[loaded] = T[loaded] / (R * low)
-    idle = ~loaded
+    idle = ~loaded | light
     if idle.any():
         nl, unl = _efficiency._no_load_kernel(cs, v[idle], n[idle], np.full(int(idle.sum()), temp), True)
-        nominal[idle] = nl
-        pessimistic[idle] = nl + unl
+        nominal[idle] = np.where(light[idle], np.maximum(nominal[idle], nl), nl)
+        pessimistic[idle] = np.where(light[idle], np.maximum(pessimistic[idle], nl + unl), nl + unl)
     return nominal, pessimistic
 
 
 def _gear_input_torque(size, ratio, torque, input_speed, efficiency, ambient_temperature, data_dir):
     """|T_out| -> gear input torque (nominal, pessimistic) [N·m] of shape (V, P), and a note per variant.
 
-    With the curves: input speeds below their range are taken at its lowest speed and output
-    torques below the Ke curve's range (α < α_min) at α_min·Tr, both conservative (the input
-    torque falls with speed and rises with load); input speeds above the range give NaN.
+    With the curves: input speeds below their range are taken at its lowest speed (the input
+    torque rises with speed), output torques below the Ke curve's range (α < α_min) as the larger
+    of the input torque at α_min·Tr and the no-load running torque; input speeds above the range
+    give NaN.
     """
     V, P = len(size), len(torque)
     R = ratio.astype(float)[:, None]
@@ -205,7 +209,7 @@ def _gear_input_torque(size, ratio, torque, input_speed, efficiency, ambient_tem
     n = np.abs(input_speed)
     above, below = n > hi, n < lo
     nq = np.clip(n[first], lo, hi)  # the points above are set to NaN below: never a clamped number
-    nominal, pessimistic = _input_torque_band(cs, np.broadcast_to(v[:, None], (U, P)), Tq, nq, temp)
+    nominal, pessimistic = _input_torque_band(cs, np.broadcast_to(v[:, None], (U, P)), Tq, nq, temp, light_u)
     nominal, pessimistic = nominal[inverse], pessimistic[inverse]
     light = light_u[inverse]
     nominal[above] = np.nan
@@ -222,7 +226,8 @@ def _gear_input_torque(size, ratio, torque, input_speed, efficiency, ambient_tem
         if key[1]:
             parts.append(f"input speeds below {lo:g} r/min taken at {lo:g} r/min (conservative)")
         if key[2]:
-            parts.append(f"output torques below {a_min:g} x rated torque taken at {a_min:g} x rated (conservative)")
+            parts.append(f"output torques below {a_min:g} x rated torque (below the Ke curve) taken as the larger of "
+                         f"the input torque at {a_min:g} x rated and the no-load running torque (conservative)")
         made[key] = "; ".join(parts)
     notes = [made[key] for key in keys]
     return nominal, pessimistic, notes
