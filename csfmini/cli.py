@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import dataclasses
 import json
+import os
 import sys
 from pathlib import Path
 
@@ -195,8 +196,13 @@ def _select(args: argparse.Namespace) -> int:
         fields["motor"] = motor
     opts = SelectionOptions.build(None, **fields)
     ranked = select(duty, options=opts)
-    _print(ranked, duty, opts, args.format, args.all_columns)
-    return 0 if bool(ranked["passes"].any()) else 1
+    status = 0 if bool(ranked["passes"].any()) else 1
+    try:
+        _print(ranked, duty, opts, args.format, args.all_columns)
+        sys.stdout.flush()
+    except BrokenPipeError:  # `csfmini select ... | head`: the reader has what it wanted
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    return status
 
 
 def _digitize(args: argparse.Namespace) -> int:
