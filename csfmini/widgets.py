@@ -29,7 +29,7 @@ from .strainwave import StrainWaveDrawing, strain_wave_geometry
 
 __all__ = ["VariantBrowser", "SelectionExplorer", "StiffnessExplorer", "BearingExplorer",
            "DigitizerWidget", "StrainWaveDrawing", "strain_wave_geometry",
-           "catalog_units", "catalog_table", "catalog_note", "torsion_curve", "hysteresis_loop"]
+           "catalog_units", "catalog_table", "catalog_note", "footnoted", "torsion_curve", "hysteresis_loop"]
 
 
 #: where each Gear field's catalog qualifier is: (table, header key, prefix of the header line or None)
@@ -195,7 +195,57 @@ def catalog_table(series: pd.Series) -> pd.DataFrame:
             si = float(f"{value:.6g}")
             shown, shown_unit = _catalog_value(name, unit, float(value))
         rows[name] = {"SI": si, "SI unit": unit, "catalog": shown, "catalog unit": shown_unit, "qualifier": _qualifier(name)}
-    return pd.DataFrame.from_dict(rows, orient="index").rename_axis(series.name)
+    # object columns keep each value as rounded (a float column would print 3780.000000 beside 0.025000)
+    return pd.DataFrame.from_dict(rows, orient="index", dtype=object).rename_axis(series.name)
+
+
+def _formatted(frame: pd.DataFrame) -> pd.DataFrame:
+    """Float cells of object columns as text with 6 significant digits (pandas would print 1.4e-06 as 0.000001)."""
+    out = frame.copy()
+    for c in out.columns:
+        if out[c].dtype == object:
+            out[c] = [f"{v:.6g}" if isinstance(v, float) else v for v in out[c]]
+    return out
+
+
+def footnoted(frame: pd.DataFrame, column: str = "qualifier") -> str:
+    """A table as text with a long text column turned into numbered notes printed below it.
+
+    Each distinct text of ``column`` gets a number, in order of first appearance; the table
+    shows the number in a column ``note`` and the texts follow, one line each. Empty texts get
+    no number. For printing :func:`catalog_table` and the budget tables in a notebook.
+
+    Parameters
+    ----------
+    frame : pandas.DataFrame
+        The table.
+    column : str, optional
+        The text column to move into notes.
+
+    Returns
+    -------
+    str
+        The table, then ``"[n] text"`` lines.
+
+    Examples
+    --------
+    >>> t = pd.DataFrame({"value": [1.0, 2.0, 3.0], "qualifier": ["typical", "", "typical"]}, index=list("abc"))
+    >>> print(footnoted(t))
+       value note
+    a    1.0  [1]
+    b    2.0
+    c    3.0  [1]
+    [1] typical
+    >>> print(footnoted(pd.DataFrame({"SI": [1.4e-06, 2860.0], "q": ["", ""]}, dtype=object), "q"))
+            SI note
+    0  1.4e-06
+    1     2860
+    """
+    texts = frame[column].fillna("").astype(str)
+    numbers = {t: i for i, t in enumerate(dict.fromkeys(t for t in texts if t), start=1)}
+    shown = _formatted(frame.drop(columns=column)).assign(note=[f"[{numbers[t]}]" if t else "" for t in texts])
+    lines = [shown.to_string()] + [f"[{i}] {t}" for t, i in numbers.items()]
+    return "\n".join(line.rstrip() for line in lines)
 
 
 class VariantBrowser:
@@ -232,7 +282,7 @@ class VariantBrowser:
     def update(self) -> pd.DataFrame:
         """Recompute the table for the current controls."""
         self.result = catalog_table(self.gear.to_series())
-        _show(self.output, self.result)
+        _show(self.output, _formatted(self.result))
         return self.result
 
     def widget(self) -> widgets.Widget:

@@ -202,3 +202,11 @@ def test_selection_explorer_takes_its_defaults_from_the_options():
     assert w.life.value == 20000.0 and w.models.value == ("1U",)
     assert set(w.ranked["model"]) == {"1U"} and (w.ranked["wave_generator_life_limit"] == 20000.0).all()
     assert SelectionExplorer(duty, chart=False).life.value == csfmini.SelectionOptions().required_life
+
+
+def test_footnoted_prints_each_qualifier_once():
+    from csfmini.widgets import catalog_table, footnoted
+    text = footnoted(catalog_table(csfmini.gear("CSF-14-50-1U").to_series()))
+    assert text.count("typical values [line 670]") == 1  # five stiffness rows, one note
+    note = next(line for line in text.splitlines() if "typical values [line 670]" in line).split(" ")[0]
+    assert sum(line.startswith("stiffness.") and line.endswith(note) for line in text.splitlines()) == 5
