@@ -410,6 +410,7 @@ _PINT_UNITS = {
     "degC": ("degC", "temperature"),
     "kg*m^2": ("kilogram * meter ** 2", "moment of inertia"),
     "N*m/rad": ("newton * meter / radian", "torsional stiffness"),
+    "N*m*s/rad": ("newton * meter * second / radian", "viscous friction coefficient"),
     "1": ("dimensionless", "pure number"),
 }
 
@@ -507,7 +508,7 @@ def magnitude(value: Any, unit: str, name: str | None = None) -> Any:
         The SI unit the calling function works in, one of ``"N*m"``, ``"N"``, ``"m"``, ``"rad"``,
         ``"deg"``, ``"s"``, ``"h"``, ``"r/min"``, ``"1/min"`` (cycles per minute), ``"Hz"``
         (cycles per second), ``"rad/s"``, ``"rad/s^2"``, ``"degC"``, ``"kg*m^2"``, ``"N*m/rad"``,
-        ``"1"``.
+        ``"N*m*s/rad"``, ``"1"``.
     name : str, optional
         The argument's name, for the error message.
 

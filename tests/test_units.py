@@ -80,6 +80,8 @@ def test_new_units_in_the_table(Q):
     assert units.magnitude(Q(20, "degC"), "degC") == 20.0
     assert units.magnitude(Q(68, "degF"), "degC") == pytest.approx(20.0, abs=1e-9)
     assert units.magnitude(Q(293.15, "K"), "degC") == pytest.approx(20.0, abs=1e-9)
+    # viscous friction: 1 N·m per r/min = 1 N·m·min/r = 60 N·m·s / 2π rad = 9.5493 N·m·s/rad
+    assert units.magnitude(Q(1, "N*m/rpm"), "N*m*s/rad") == pytest.approx(60 / (2 * np.pi), rel=1e-12)
 
 
 def test_a_users_own_registry_works():
