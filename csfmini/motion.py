@@ -557,7 +557,7 @@ def _torque_model(load_inertia, friction_torque, viscous_friction, gravity_torqu
 
 def _fine(pieces, starts, torque, n: int, varying: np.ndarray):
     """Phase arrays (piece id, duration, travel, velocity change, torque) with ``n`` sub-phases per varying piece."""
-    ids, dur, trav, dv, tq, sub = [], [], [], [], [], []
+    ids, dur, trav, dv, tq = [], [], [], [], []
     for k, (pc, t0) in enumerate(zip(pieces, starts)):
         if isinstance(pc, _Samples):
             tau, th, om = pc.time, pc.position, pc.velocity
@@ -570,7 +570,6 @@ def _fine(pieces, starts, torque, n: int, varying: np.ndarray):
             trav.append(dth)
             dv.append(np.diff(om))
             tq.append(T)
-            sub.append(np.arange(len(d)))
             continue
         m = n if varying[k] else 1
         tau = np.linspace(0.0, pc.duration, m + 1)
@@ -582,8 +581,7 @@ def _fine(pieces, starts, torque, n: int, varying: np.ndarray):
         trav.append(np.diff(th))
         dv.append(np.diff(om))
         tq.append(np.broadcast_to(torque(t0 + mid, thm, omm, alm), mid.shape))
-        sub.append(np.arange(m))
-    return tuple(np.concatenate(q) for q in (ids, dur, trav, dv, tq, sub))
+    return tuple(np.concatenate(q) for q in (ids, dur, trav, dv, tq))
 
 
 def _figures(dur, trav, tq):
@@ -698,7 +696,7 @@ def phases_from_motion(profile: MotionProfile, load_inertia, *, friction_torque=
                 raise MotionError(f"the torque of the motion does not converge to {tol:g} with {n} sub-phases "
                                   "per piece: check external_torque for discontinuities")
             prev = now
-    ids, dur, trav, dv, tq, sub = fine
+    ids, dur, trav, dv, tq = fine
     peak = float(np.abs(tq).max())
     # merge neighbours of one piece, one direction, one torque bin and one acceleration bin
     alpha = dv / dur
