@@ -6,6 +6,7 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings, strategies as st
 from scipy import integrate
 
 from csfmini.errors import InvalidInputError
@@ -247,8 +248,6 @@ def test_brake_stop_by_hand():
     with pytest.raises(InvalidInputError, match="brake_torque must be > 0"):
         brake_stop(0.0, 30.0, 0.05)
 
-
-from hypothesis import given, settings, strategies as st
 
 
 @settings(max_examples=60, deadline=None)
