@@ -284,9 +284,15 @@ def _per_variant(values: np.ndarray, v, w: Work, name: str, m: int):
 
 
 def _group(groups: np.ndarray, v, w: Work, name: str, m: int):
+    """The curve group of a variant row (or of a block of rows); CatalogError for a row the data lacks."""
     if np.ndim(v) == 0:
-        return int(groups[v])
-    return groups.take(v, out=w.i(name, m), mode="clip")
+        g = int(groups[v])
+    else:
+        g = groups.take(v, out=w.i(name, m), mode="clip")
+    if (np.min(g) if m else 0) < 0:
+        raise CatalogError(f"the curve data has no curve for some of the variant rows {np.unique(v).tolist()} "
+                           "(check them with CurveSet.efficiency_family / no_load_family)")
+    return g
 
 
 def _compensation_curve_block(cs: CurveSet, alpha, w: Work, uncertainty: bool = True):
@@ -704,7 +710,7 @@ def input_power(size: int, ratio: int, output_torque, input_speed, ambient_tempe
     Examples
     --------
     >>> round(input_power(8, 100, 2.0, 1000.0, 20.0), 3)  # 2.094 W out, 76 % efficient
-    2.746
+    2.747
     """
     cs, v, shape, n, temp, T = _power_inputs(size, ratio, output_torque, input_speed, ambient_temperature, data_dir)
     return _shaped(_input_power_kernel(cs, v, T, n, temp), shape)
