@@ -162,6 +162,7 @@ class MotionSizer:
             verdict += (f"; {html.escape(motor.label)}: " + ("passes" if ok else "fails ") +
                         ("" if ok else ", ".join(self.motor_check.index[~self.motor_check["passes"]])) +
                         " (decided on the pessimistic end of the curves)" * (eta is None))
+        verdict += f"<br>Table 1 motors for {html.escape(self.motor_code)}: {html.escape(self.listed_motors)}"
         self.verdict.value = verdict
         _show(self.table_output, self.summary())
         if self.motor_check is not None:

@@ -25,6 +25,10 @@ def test_defaults_by_hand():
     assert "best: " + w.best in w.verdict.value
     assert w.motor_check is not None and list(w.motor_check.index) == ["motor_rms_torque", "motor_peak_torque", "motor_speed"]
     assert "pessimistic" in w.verdict.value  # the curves: decided on their pessimistic end
+    if w.best.endswith("1U"):
+        assert "any, through a coupling" in w.verdict.value
+    else:
+        assert f"Table 1 motors for {w.best}: Yaskawa" in w.verdict.value
 
 
 def test_lossless_motor_side_by_hand():
