@@ -443,7 +443,7 @@ def _measure(scene: _Scene, c: int, pred: float, width_v: float | None, allow: f
     if not runs:
         return None, "empty"
     bands = [(b0 - lo, b1 - lo) for b0, b1 in scene.h_bands(c) if b1 >= lo - 2 and b0 <= hi + 2]
-    best, near = None, False
+    best, near, edge, hidden = None, False, None, False
     for k, (s, e) in enumerate(runs):
         if s == 0 or e == hi - lo - 1:
             continue  # cut by the window: too long to be this curve
@@ -481,18 +481,29 @@ def _measure(scene: _Scene, c: int, pred: float, width_v: float | None, allow: f
                     continue
             else:
                 if abs(centre + lo - pred) <= allow + width_v:
-                    near = True
+                    hidden = True  # inside a grid line, both edges hidden: carry on as across a vertical one
                 continue
             ink = width_v
         elif width_v is not None and abs(ink - width_v) > max(0.8, 0.25 * width_v):
             if s - allow <= pred - lo <= e + allow:
                 near = True  # something merges with the curve here
+                if ink > width_v and e - s + 1 > 1.3 * width_v + 1:
+                    # a label or another curve touching one side: the curve's own edge on the other side
+                    # gives its centre (edge -/+ half the width), if that agrees with the prediction
+                    top_edge = (s + 1) + 0.5 - float(col_a[top:s + 2].sum())
+                    bot_edge = (e - 1) - 0.5 + float(col_a[e - 1:bot + 1].sum())
+                    for cand in (top_edge + width_v / 2, bot_edge - width_v / 2):
+                        d = abs(cand + lo - pred)
+                        if d <= min(allow, max(1.5, 0.4 * width_v)) and (edge is None or d < edge[0]):
+                            edge = (d, cand + lo, width_v)
             continue
         d = abs(centre + lo - pred)
         if d <= allow and (best is None or d < best[0]):
             best = (d, centre + lo, ink)
     if best is None:
-        return None, ("merged" if near else "empty")
+        if edge is not None:
+            return (edge[1], edge[2]), "edge"
+        return None, ("grid" if hidden else "merged" if near else "empty")
     return (best[1], best[2]), "ok"
 
 
@@ -546,6 +557,8 @@ def _walk(scene: _Scene, start: list, direction: int, width_v: float, max_gap: i
     gap = merged = 0
     stopped = None
     suspect, tentative = False, []
+    uncertain, uncertain_from = 0, 0
+    max_touch = int(max(3 * max_gap, 0.15 * scene.W))  # the longest stretch followed by one edge (a label's width)
     while True:
         c += direction
         if not (0 <= c < scene.W):
@@ -562,6 +575,19 @@ def _walk(scene: _Scene, start: list, direction: int, width_v: float, max_gap: i
         if not (0 <= pred < scene.H):
             break
         m, why = _measure(scene, c, pred, wv, allow)
+        if why == "edge":  # followed by one edge only, past something touching the curve
+            if uncertain == 0:
+                uncertain_from = len(pts)
+            uncertain += 1
+            pts.append((c, m[0], m[1]))
+            gap = 0
+            if uncertain > max_touch:  # too long to be a label: the curve merges with another one here
+                stopped = int(pts[uncertain_from][0])
+                del pts[uncertain_from:]
+                break
+            continue
+        if m is not None:
+            uncertain = 0
         if m is not None:
             if suspect or tentative:  # beside a merge: believe it only after four clean columns in a row
                 tentative.append((c, m[0], m[1]))
