@@ -178,3 +178,21 @@ def test_bad_input_is_named():
         motor_duty(8, 100, 3e-7, PICK, ambient_temperature=80.0)
     with pytest.raises(InvalidInputError, match="duration must be >= 0"):
         motor_duty(8, 100, 3e-7, Duty([1.0], [10.0], [-1.0]), efficiency=1.0)
+
+
+def test_select_reports_the_pessimistic_motor_figures():
+    """select(..., motor=) reports, per variant, the pessimistic figures motor_duty gives."""
+    import csfmini
+    from csfmini.duty import DutyCycle
+
+    duty = DutyCycle.from_motion(MotionProfile.point_to_point(math.pi / 2, 0.4, dwell=0.4), 0.02, friction_torque=0.1)
+    m = Motor(0.0955, 0.286, 5000.0, 1.0e-6)
+    ranked = csfmini.select(duty, motor=m, load_inertia=0.02).set_index("code")
+    for code in ("CSF-8-50-2XH-F", "CSF-11-30-1U", "CSF-14-100-2XH-J"):
+        g = csfmini.gear(code)
+        md = motor_duty(g.size, g.ratio, g.moment_of_inertia, duty, m.inertia)
+        got = ranked.loc[code, "motor_rms_torque_value"]
+        assert (np.isnan(got) and np.isnan(md.rms_torque_pessimistic)) or got == pytest.approx(md.rms_torque_pessimistic)
+        got = ranked.loc[code, "motor_peak_torque_value"]
+        assert (np.isnan(got) and np.isnan(md.peak_torque_pessimistic)) or got == pytest.approx(md.peak_torque_pessimistic)
+        assert ranked.loc[code, "inertia_ratio_value"] == pytest.approx(md.inertia_ratio(0.02))
