@@ -34,7 +34,7 @@ def as_array(name: str, value: Any, unit: str, sign: str = "any") -> np.ndarray:
     ``unit`` is the SI unit the caller works in (a pint quantity is converted to it and stripped);
     ``sign`` is ``"any"``, ``"nonnegative"`` or ``"positive"``.
     """
-    raw = magnitude(value, unit)
+    raw = magnitude(value, unit, name)
     if isinstance(raw, np.ndarray) and raw.dtype.kind in "fiu":
         arr = raw.astype(float, copy=False)
     else:

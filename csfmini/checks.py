@@ -56,6 +56,7 @@ from typing import Sequence
 import numpy as np
 import pandas as pd
 
+from . import motor as _motor
 from ._validate import as_array
 from .bearing import _dynamic_equivalent, _moment, _oscillating_life, _power_mean, _rotating_life, _static_equivalent, warn_fretting
 from .duty import DutyCycle
@@ -244,13 +245,13 @@ class DutyBatch:
             Lr[i] = d.radial_arm or 0.0
             La[i] = d.axial_arm or 0.0
             has[i] = d.has_bearing_loads
-            a = getattr(d, "acceleration", None)
+            a = d.acceleration
             if a is not None:
                 acc[i, :k] = a
             if d.momentary:
                 m = d.momentary
                 mom[i] = (m.torque, m.speed, m.duration, np.nan if m.occurrences is None else m.occurrences,
-                          getattr(m, "radial_load", None) or 0.0, getattr(m, "axial_load", None) or 0.0)
+                          m.radial_load or 0.0, m.axial_load or 0.0)
                 has[i] |= bool(mom[i, 4] or mom[i, 5])
             if d.oscillation:
                 osc[i] = (d.oscillation.oscillations_per_minute, d.oscillation.half_angle)
@@ -495,11 +496,10 @@ def _motor_checks(out, b, spec, o, row) -> None:
         out[name] = (nan, nan, no)
     if o.motor is None:
         return
-    from . import motor as _motor  # noqa: PLC0415  (motor sits above checks' formula imports; no cycle)
-
     D = len(b)
     rms = np.full((D, len(spec["code"])), np.nan)
     pk = np.full_like(rms, np.nan)
+    top = np.full_like(rms, np.nan)
     for i in range(D):
         acc = None if b.acceleration is None else b.acceleration[i]
         fig = _motor.motor_figures(spec["size"], spec["ratio"], spec["moment_of_inertia"], b.torque[i], b.speed[i],
@@ -508,7 +508,9 @@ def _motor_checks(out, b, spec, o, row) -> None:
         pessimistic = "rms_torque_pessimistic" in fig
         rms[i] = fig["rms_torque_pessimistic" if pessimistic else "rms_torque"]
         pk[i] = fig["peak_torque_pessimistic" if pessimistic else "peak_torque"]
+        top[i] = fig["max_speed"]
     yes = np.array([[True]])
+    out["motor_speed"] = (top, np.array([[o.motor.max_speed]]), yes)  # the peak within the phases
     out["motor_rms_torque"] = (rms, np.array([[o.motor.rated_torque]]), yes)
     out["motor_peak_torque"] = (pk, np.array([[o.motor.peak_torque]]), yes)
     if o.load_inertia is not None:

@@ -26,7 +26,9 @@ from . import units
 from ._validate import as_array
 from .catalog import source, table
 from .checks import CheckReport, check as _check
-from .curves import Curve, curve_data
+from . import efficiency as _efficiency
+from . import motor as _motor
+from .curves import Curve, CurveValue, curve_data
 from .errors import CatalogError, CurveUnavailableError, InvalidCodeError, ModelRequiredError
 from .options import SelectionOptions
 from .stiffness import _natural_frequency, lost_motion, torsion_angle
@@ -315,6 +317,42 @@ class Gear:
         out = _natural_frequency(self.stiffness.K1, J)
         return float(out) if np.ndim(out) == 0 else out
 
+    def motor_duty(self, duty, motor_inertia=0.0, *, efficiency=None, ambient_temperature=20.0, data_dir=None):
+        """Motor speed and torque per phase of a duty cycle on this gear (see :func:`csfmini.motor.motor_duty`).
+
+        Motor torque = T_out / (R·η) + (J_gear + J_motor)·input acceleration, with the no-load
+        running torque (Table 2 inertia, the efficiency curves). With ``efficiency=None`` the
+        curves give each figure nominally and at the pessimistic end of their uncertainty band
+        (the motor checks use the pessimistic one); a number is a fixed efficiency instead.
+
+        Parameters
+        ----------
+        duty : DutyCycle
+            The duty cycle (its ``acceleration`` gives the inertia torques when known).
+        motor_inertia : float, optional
+            Motor rotor inertia [kg·m²].
+        efficiency : float, optional
+            A fixed efficiency (fraction) instead of the curves.
+        ambient_temperature : float, optional
+            Ambient temperature [°C] for the curves.
+        data_dir : path, optional
+            User curve data.
+
+        Returns
+        -------
+        MotorDuty
+
+        Examples
+        --------
+        >>> from csfmini import DutyCycle
+        >>> md = gear("CSF-8-100-1U").motor_duty(DutyCycle([2.0, 2.0], [10.0, 10.0], [1.0, 1.0]), efficiency=1.0)
+        >>> round(md.rms_torque, 4), md.max_speed  # 2 N·m / 100, 10 r/min × 100
+        (0.02, 1000.0)
+        """
+        self._need("the motor duty (moment of inertia)")
+        return _motor.motor_duty(self.size, self.ratio, self.moment_of_inertia, duty, motor_inertia,
+                                 efficiency=efficiency, ambient_temperature=ambient_temperature, data_dir=data_dir)
+
     # -- bearings -----------------------------------------------------------------------------
     @property
     def output_bearing(self) -> OutputBearing:
@@ -430,7 +468,7 @@ class Gear:
         axial_load : array_like
             Axial load on the input shaft Fa [N], within the curve (0 to its largest Fa).
         return_uncertainty : bool, optional
-            Return a :class:`~csfmini.efficiency.CurveValue` (value, uncertainty, source).
+            Return a :class:`~csfmini.curves.CurveValue` (value, uncertainty, source).
         data_dir : path, optional
             User curve data (see :func:`csfmini.curves.curve_dir`).
 
@@ -444,8 +482,6 @@ class Gear:
         >>> gear("CSF-14-100-1U").input_shaft_allowable_radial_load(8.0)
         20.0
         """
-        from .efficiency import CurveValue
-
         if self._need("the input shaft load") != "1U":
             raise CatalogError(f"{self.code}: only the 1U has an input shaft (figure 13); 2XH units take the motor shaft")
         Fa = as_array("axial_load", axial_load, "N", "nonnegative")
@@ -473,7 +509,7 @@ class Gear:
         load_torque : array_like
             Output load torque [N·m]; α = |T| / rated torque.
         return_uncertainty : bool, optional
-            Return a :class:`~csfmini.efficiency.CurveValue` (value, uncertainty, source).
+            Return a :class:`~csfmini.curves.CurveValue` (value, uncertainty, source).
         data_dir : path, optional
             User curve data (see :func:`csfmini.curves.curve_dir`).
 
@@ -489,18 +525,9 @@ class Gear:
         >>> round(100 * gear("CSF-8-100-2XH").efficiency(1000.0, 20.0, 2.0))
         76
         """
-        from .efficiency import CurveValue, compensation_coefficient, efficiency_at_rated_torque, torque_ratio
-
-        alpha = torque_ratio(load_torque, self.rated_torque)
-        eta = efficiency_at_rated_torque(self.size, self.ratio, input_speed, ambient_temperature, data_dir=data_dir)
-        ke = compensation_coefficient(alpha, data_dir=data_dir)
-        value = np.asarray(eta.value) * np.asarray(ke.value)
-        if not return_uncertainty:
-            return float(value) if value.ndim == 0 else value
-        unc = np.hypot(np.asarray(eta.uncertainty) * np.asarray(ke.value), np.asarray(eta.value) * np.asarray(ke.uncertainty))
-        source = eta.source if eta.source == ke.source else f"{eta.source} (curves), {ke.source} (Ke)"
-        f = lambda x: float(x) if np.ndim(x) == 0 else x
-        return CurveValue(f(value), f(unc), source)
+        v = _efficiency.load_efficiency(self.size, self.ratio, input_speed, ambient_temperature, load_torque,
+                                        data_dir=data_dir)
+        return v if return_uncertainty else v.value
 
     def no_load_running_torque(self, input_speed, ambient_temperature, *, return_uncertainty: bool = False, data_dir=None):
         """No-load running torque at the input [N·m]: ratio-100 curve plus the compensation table.
@@ -512,7 +539,7 @@ class Gear:
         ambient_temperature : array_like
             Ambient temperature [°C] (-10 to 40).
         return_uncertainty : bool, optional
-            Return a :class:`~csfmini.efficiency.CurveValue`.
+            Return a :class:`~csfmini.curves.CurveValue`.
         data_dir : path, optional
             User curve data.
 
@@ -521,9 +548,7 @@ class Gear:
         >>> round(units.to_Ncm(gear("CSF-14-30").no_load_running_torque(2000.0, 20.0)), 2)
         2.25
         """
-        from .efficiency import no_load_running_torque
-
-        v = no_load_running_torque(self.size, self.ratio, input_speed, ambient_temperature, data_dir=data_dir)
+        v = _efficiency.no_load_running_torque(self.size, self.ratio, input_speed, ambient_temperature, data_dir=data_dir)
         return v if return_uncertainty else v.value
 
     def input_torque(self, output_torque, input_speed, ambient_temperature, *, data_dir=None):
@@ -546,12 +571,8 @@ class Gear:
         >>> round(units.to_Ncm(gear("CSF-8-100-2XH-F").input_torque(2.0, 1000.0, 20.0)), 2)
         2.62
         """
-
-        T = np.abs(as_array("output_torque", output_torque, "N*m"))
-        eta = np.asarray(self.efficiency(input_speed, ambient_temperature, np.where(T > 0, T, 1.0), data_dir=data_dir))
-        idle = np.asarray(self.no_load_running_torque(input_speed, ambient_temperature, data_dir=data_dir))
-        out = np.where(T > 0, T / (self.ratio * eta), idle)
-        return float(out) if out.ndim == 0 else out
+        return _efficiency.input_torque(self.size, self.ratio, output_torque, input_speed, ambient_temperature,
+                                        data_dir=data_dir)
 
     def input_power(self, output_torque, input_speed, ambient_temperature, *, data_dir=None):
         """Power the motor must supply [W]: input torque × input speed.
@@ -570,10 +591,8 @@ class Gear:
         >>> round(gear("CSF-8-100-2XH-F").input_power(2.0, 1000.0, 20.0), 3)  # 2.094 W out, 76 % efficient
         2.746
         """
-
-        w_in = np.asarray(as_array("input_speed", input_speed, "r/min", "positive")) * 2 * np.pi / 60
-        out = np.asarray(self.input_torque(output_torque, input_speed, ambient_temperature, data_dir=data_dir)) * w_in
-        return float(out) if out.ndim == 0 else out
+        return _efficiency.input_power(self.size, self.ratio, output_torque, input_speed, ambient_temperature,
+                                       data_dir=data_dir)
 
     def check_bolts(self, torque) -> pd.DataFrame:
         """Transmitted torque against the torque transmission capacity of each bolted joint (Tables 21-23).
@@ -619,12 +638,8 @@ class Gear:
         >>> round(gear("CSF-8-100-2XH-F").power_loss(2.0, 1000.0, 20.0), 3)
         0.652
         """
-
-        T = np.abs(as_array("output_torque", output_torque, "N*m"))
-        w_in = np.asarray(as_array("input_speed", input_speed, "r/min", "positive")) * 2 * np.pi / 60
-        T_in = np.asarray(self.input_torque(T, input_speed, ambient_temperature, data_dir=data_dir))
-        out = T_in * w_in - T * w_in / self.ratio
-        return float(out) if out.ndim == 0 else out
+        return _efficiency.power_loss(self.size, self.ratio, output_torque, input_speed, ambient_temperature,
+                                      data_dir=data_dir)
 
     def efficiency_map(self, input_speeds, ambient_temperatures, load_torques, *, data_dir=None) -> pd.DataFrame:
         """Efficiency, its uncertainty, input torque and power loss over a grid (tidy DataFrame).
