@@ -12,7 +12,7 @@ from hypothesis import strategies as st
 import csfmini
 from csfmini.digitize import (
     AmbiguousCurveError, Calibration, CalibrationError, ColorNotFoundError, Digitization, DigitizeError, ImageError,
-    find_curves, load_image, parse_color, synthetic_figure, trace_color,
+    find_curves, load_image, parse_color, synthetic_figure, trace_color, trace_curve,
 )
 
 CASES = [("efficiency", 0.0, None), ("efficiency", 0.5, 85), ("no_load", 0.0, None), ("no_load", 0.5, 85)]
@@ -110,19 +110,21 @@ def test_trace_errors_and_separation():
     with pytest.raises(AmbiguousCurveError, match=r"2 curves have color '#1f77b4'.*component=0..1"):
         trace_color(img, "#1f77b4", cal)
     found = find_curves(img, "#1f77b4")
-    assert len(found) == 2 and found[0]["y_mean"] < found[1]["y_mean"]  # top (red, 1000 r/min) first
+    assert len(found) == 2 and found[0]["y_mean"] < found[1]["y_mean"]  # top (blue, 500 r/min) first
     top = trace_color(img, "#1f77b4", cal, component=0)
-    np.testing.assert_allclose(top[:, 1], fig["functions"][1](top[:, 0]), atol=0.3)
+    np.testing.assert_allclose(top[:, 1], fig["functions"][0](top[:, 0]), atol=0.3)
+    low = trace_color(img, "#1f77b4", cal, component=1)
+    np.testing.assert_allclose(low[:, 1], fig["functions"][1](low[:, 0]), atol=0.3)
     # a mask painted over one curve picks it just as well (the curves overlap in y: no box splits them)
     from scipy import ndimage
     mask = ndimage.binary_dilation(red, iterations=4)
-    np.testing.assert_allclose(trace_color(img, "#1f77b4", cal, mask=mask), top)
+    np.testing.assert_allclose(trace_color(img, "#1f77b4", cal, mask=mask), low)
     # a box limits the columns: its traced points lie inside it and still follow the curve
     W = img.shape[1]
     boxed = trace_color(img, "#1f77b4", cal, box=(W // 4, 0, W // 2, img.shape[0]), component=0)
     px = cal.to_pixels(boxed)
     assert px[:, 0].min() >= W // 4 - 1 and px[:, 0].max() <= W // 2
-    np.testing.assert_allclose(boxed[:, 1], fig["functions"][1](boxed[:, 0]), atol=0.3)
+    np.testing.assert_allclose(boxed[:, 1], fig["functions"][0](boxed[:, 0]), atol=0.3)
     with pytest.raises(DigitizeError, match=r"component must lie in 0..1"):
         trace_color(img, "#1f77b4", cal, component=5)
     with pytest.raises(DigitizeError, match="must lie inside the image"):
@@ -136,7 +138,7 @@ def test_a_label_across_the_curve_is_bridged():
     cols = slice(900, 930)  # a black label covering 30 columns of every curve
     img[:, cols] = 0.0
     pts = trace_color(img, fig["colors"][0], cal)
-    assert pts[0, 0] < -9.9 and pts[-1, 0] > 39.9
+    assert pts[0, 0] < -9.8 and pts[-1, 0] > 39.8  # the whole range but the trimmed line caps
     np.testing.assert_allclose(pts[:, 1], fig["functions"][0](pts[:, 0]), atol=0.1)
 
 
@@ -216,20 +218,32 @@ def test_webplotdigitizer_import(tmp_path):
         Digitization.from_wpd(project, axes="polar")
 
 
-def test_shipped_demo_figure_is_marked_synthetic_and_digitizes_back():
+def test_shipped_demo_figures_are_marked_synthetic_and_digitize_back():
+    """Both demo images against the truth recorded beside them (numbers read by json.loads; nothing
+    is evaluated): colour tracing on the colour image, one seed per curve on the catalog-style scan.
+    Requirement: max error <= 0.3 % of the 60 % span."""
     import hashlib
     folder = csfmini.data_dir() / "figures"
     truth = json.loads((folder / "synthetic_efficiency_demo.json").read_text())
-    png = folder / truth["image"]
     assert truth["synthetic"] is True and "SYNTHETIC" in truth["note"]
-    assert hashlib.sha256(png.read_bytes()).hexdigest() == truth["sha256"]
-    cal = Calibration.from_points(truth["corners"]["pixels"], truth["corners"]["values"])
-    image = load_image(png)
-    for k, (name, curve) in enumerate(truth["curves"].items()):
-        pts = trace_color(image, curve["color"], cal)
-        x = pts[:, 0]
-        expected = eval(curve["formula"], {"exp": np.exp, "x": x})  # the formula recorded beside the image
-        assert np.abs(pts[:, 1] - expected).max() / 60.0 <= 3e-3, name
+    x_true = np.asarray(truth["truth_x"])
+    for image_name, meta in truth["images"].items():
+        path = folder / image_name
+        assert hashlib.sha256(path.read_bytes()).hexdigest() == meta["sha256"]
+        cal = Calibration.from_points(meta["corners"]["pixels"], meta["corners"]["values"])
+        image = load_image(path)
+        for name, curve in truth["curves"].items():
+            y_true = np.asarray(curve["truth_y"])
+            if meta["style"] == "color":
+                pts = trace_color(image, curve["color"], cal)
+            else:
+                seed = cal.to_pixels([12.5, float(np.interp(12.5, x_true, y_true))])
+                pts = trace_curve(image, cal, seed)
+            err = (pts[:, 1] - np.interp(pts[:, 0], x_true, y_true)) / 60.0
+            assert np.abs(err).max() <= 3e-3, (image_name, name)
+    # the curves fall with input speed and rise with temperature, as the catalog's efficiency curves do
+    at20 = [float(np.interp(20.0, x_true, c["truth_y"])) for c in truth["curves"].values()]
+    assert at20 == sorted(at20, reverse=True) and round(at20[1], 1) == 77.1  # 1000 r/min: the catalog's 77 % example
 
 
 def test_to_csv_writes_a_folder_csfmini_reads(tmp_path):
