@@ -331,7 +331,11 @@ class Curve:
         self.name, self.x_name, self.y_name = name, x_name, y_name
         self._xs = _to_scaled(x_name, x, xscale)
         self._ys = _to_scaled(y_name, y, yscale)
-        self._coef = _coefficients(self._xs, self._ys, method)
+        with np.errstate(all="ignore"):
+            self._coef = _coefficients(self._xs, self._ys, method)
+        if not np.isfinite(self._coef).all():
+            raise InvalidInputError(f"{x_name} values too close together for these {y_name} values to be interpolated "
+                                    f"(x from {x[0]:g} to {x[-1]:g}, {x.size} points)")
         self._degree = 1 if method == "linear" else 3
         self._locate = _Locator(self._xs)
         for a in (self.x, self.y, self._xs, self._ys, self._coef):
@@ -951,14 +955,9 @@ def _load(kind: str, path: Path, parse):
         try:
             value = parse(data, path)
         except CurveDataError:
-            time.sleep(0.002)
-            try:
-                changed = _stamp(os.stat(path)) != stamp
-            except OSError:
-                changed = True
-            if changed and time.monotonic() < deadline:
-                continue
-            raise
+            if _settled_bad(path, data) or time.monotonic() > deadline:
+                raise
+            continue  # the file changed under the read: parse what it holds now
         with _LOCK:
             _PARSED[key] = value
             while len(_PARSED) > _MAX_PARSED:
@@ -967,6 +966,23 @@ def _load(kind: str, path: Path, parse):
             if len(_STAMPS) > 4 * _MAX_PARSED:
                 _STAMPS.clear()
         return value, digest
+
+
+def _settled_bad(path: Path, data: bytes, reads: int = 3, pause: float = 0.003) -> bool:
+    """True when the file still holds exactly these bytes on a few re-reads a few ms apart (a bad
+    file, not one caught in the middle of a rewrite). An empty file (a writer truncates before it
+    writes) is watched for 0.2 s."""
+    if not data:
+        reads, pause = 20, 0.01
+    for _ in range(reads):
+        time.sleep(pause)
+        try:
+            again, _ = _read_bytes(path)
+        except CurveDataError:
+            return False
+        if again != data:
+            return False
+    return True
 
 
 def _decode(data: bytes, path: Path) -> str:
@@ -994,6 +1010,7 @@ def _parse_csv(name: str):
             cells = [c.strip() for c in cells]
             if header is None:
                 header, header_line = cells, n
+                _check_header(name, path, header, header_line, line)
                 continue
             if len(cells) != len(header):
                 raise CurveDataError(f"{path}, line {n}: {len(cells)} values, but the header (line {header_line}) "
@@ -1002,19 +1019,6 @@ def _parse_csv(name: str):
             numbers.append(n)
         if header is None:
             raise CurveDataError(f"{path}: no header line; the columns of {name}.csv are {', '.join(schema)}")
-        required = [c for c in schema if c not in _OPTIONAL]
-        missing = [c for c in required if c not in header]
-        if missing:
-            hint = ""
-            text = lines[header_line - 1]
-            for sep, label in ((";", "';'"), ("\t", "tabs")):
-                if sep in text and len(header) == 1:
-                    hint = f" (it is separated by {label}: curve files are comma-separated)"
-            raise CurveDataError(f"{path}, line {header_line}: the header lacks the column(s) {', '.join(missing)}{hint}; "
-                                 f"{name}.csv needs the columns {', '.join(required)} (and optionally source)")
-        dup = sorted({c for c in header if header.count(c) > 1})
-        if dup:
-            raise CurveDataError(f"{path}, line {header_line}: column(s) {', '.join(dup)} named twice; name each column once")
         if not rows:
             raise CurveDataError(f"{path}: no data rows after the header (line {header_line}); a curve needs at least two points")
         line_no = np.array(numbers)
@@ -1046,6 +1050,22 @@ def _parse_csv(name: str):
         return pd.DataFrame({c: columns[c] for c in header})
 
     return parse
+
+
+def _check_header(name, path, header, header_line, text):
+    schema = CURVE_SCHEMA[name]
+    required = [c for c in schema if c not in _OPTIONAL]
+    missing = [c for c in required if c not in header]
+    if missing:
+        hint = ""
+        for sep, label in ((";", "';'"), ("\t", "tabs")):
+            if sep in text and len(header) == 1:
+                hint = f" (it is separated by {label}: curve files are comma-separated)"
+        raise CurveDataError(f"{path}, line {header_line}: the header lacks the column(s) {', '.join(missing)}{hint}; "
+                             f"{name}.csv needs the columns {', '.join(required)} (and optionally source)")
+    dup = sorted({c for c in header if header.count(c) > 1})
+    if dup:
+        raise CurveDataError(f"{path}, line {header_line}: column(s) {', '.join(dup)} named twice; name each column once")
 
 
 def _check_column(path, col, spec: _Column, values, line_no):
