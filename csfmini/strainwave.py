@@ -318,13 +318,37 @@ def strain_wave_animation(ratio=30, *, frames=36, turns=1.0, fixed="circular_spl
     return _offline_player(html)
 
 
+def _animated_fallback(html: str) -> str:
+    """Give the player's <img> an animated WebP of the same frames as its initial picture.
+
+    Where the player's script runs (the docs site, a trusted notebook) it replaces the picture at
+    once; where it does not (a freshly opened, untrusted notebook in JupyterLab, whose sanitizer
+    strips scripts but keeps data: images) the animation still plays, without the controls.
+    """
+    import base64
+    import io
+
+    from PIL import Image
+
+    frames = [Image.open(io.BytesIO(base64.b64decode(b)))
+              for b in re.findall(r'frames\[\d+\] = "data:image/\w+;base64,([^"]+)"', html)]
+    interval = re.search(r"new Animation\(frames, img_id, slider_id, (\d+(?:\.\d+)?)", html)
+    if not frames:
+        return html
+    buf = io.BytesIO()
+    frames[0].save(buf, format="WEBP", save_all=True, append_images=frames[1:], loop=0, quality=30, method=6,
+                   duration=int(float(interval.group(1))) if interval else 125)
+    uri = "data:image/webp;base64," + base64.b64encode(buf.getvalue()).decode("ascii")
+    return re.sub(r'<img id="(_anim_img\w+)">', lambda m: f'<img id="{m.group(1)}" src="{uri}">', html, count=1)
+
+
 def _offline_player(html: str) -> str:
     html = re.sub(r'<link rel="stylesheet"\s+href="https?://[^"]*font-awesome[^"]*">', "", html)
     for cls, char in _PLAYER_ICONS.items():
         html = html.replace(f'<i class="{cls}"></i>', char)
     if re.search(r'(?:href|src)="(?:https?:)?//', html):
         raise RuntimeError("the animation's HTML still loads something from outside")  # matplotlib changed its template
-    return html
+    return _animated_fallback(html)
 
 
 class StrainWaveDrawing:

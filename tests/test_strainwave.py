@@ -118,3 +118,37 @@ def test_draw_and_animate():
     assert "https://" not in html and "font-awesome" not in html  # plays offline
     with pytest.raises(InvalidInputError, match="fixed"):
         strain_wave_animation(30, fixed="wave_generator")
+
+
+@pytest.mark.slow
+def test_notebook_07_animation_plays_in_a_freshly_opened_notebook(tmp_path):
+    """JupyterLab does not run the player's script in an untrusted notebook (its sanitizer strips
+    scripts, keeps data: images): the stored animated picture must still show, and move."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).parent))
+    from browser import browser, screenshot_dir, server
+
+    with server("lab", tmp_path) as url, browser() as page:
+        page.goto(f"{url}/tree/07_strain_wave_principle.ipynb", timeout=120_000)
+        page.locator(".jp-Notebook .jp-CodeCell").first.wait_for(timeout=120_000)
+        player = page.locator(".jp-OutputArea-output .animation img")
+        for _ in range(60):  # the notebook renders cells as they scroll into view
+            if player.count():
+                break
+            page.mouse.move(700, 500)
+            page.mouse.wheel(0, 400)
+            page.wait_for_timeout(200)
+        img = player.first
+        img.scroll_into_view_if_needed()
+        page.wait_for_function("e => e.complete && e.naturalWidth > 0", arg=img.element_handle(), timeout=30_000)
+        src = img.get_attribute("src")
+        assert src.startswith("data:image/webp;base64,")
+        import base64
+        import io
+
+        from PIL import Image
+
+        assert Image.open(io.BytesIO(base64.b64decode(src.split(",", 1)[1]))).n_frames >= 24  # it moves
+        page.screenshot(path=str(screenshot_dir(tmp_path) / "jupyterlab_strain_wave.png"))
