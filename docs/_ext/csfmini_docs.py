@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import ast
 import csv
+import dataclasses
 import importlib
 import inspect
 import json
@@ -149,7 +150,10 @@ def api_rst() -> str:
             if kind == "module":
                 lines += [f".. automodule:: {obj.__name__}", "   :members:", ""]
             elif kind in ("class", "exception"):
-                lines += [f".. auto{kind}:: csfmini.{name}", "   :members:", "   :show-inheritance:", ""]
+                lines += [f".. auto{kind}:: csfmini.{name}", "   :members:", "   :show-inheritance:"]
+                if dataclasses.is_dataclass(obj):  # fields are the documented parameters: not again, empty
+                    lines.append("   :exclude-members: " + ", ".join(f.name for f in dataclasses.fields(obj)))
+                lines.append("")
             elif kind == "function":
                 lines += [f".. autofunction:: csfmini.{name}", ""]
             else:
