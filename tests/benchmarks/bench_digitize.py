@@ -1,4 +1,12 @@
-"""Benchmarks of the digitizer; collected by run.py (`make bench`)."""
+"""Benchmarks of the digitizer; collected by run.py (`make bench`).
+
+- trace_curve: one curve on a 2000 x 1500 catalog-style scan (black curves on a black grid,
+  labels, rotated 0.8°, blurred 0.7 px, JPEG 70), target 0.3 s (issue 13);
+- trace_color: one coloured curve on a 2000 x 1500 rotated JPEG, target 0.5 s;
+- Digitization.from_pdf: one chart of the shipped SYNTHETIC catalog-like page, target 1 s;
+- side by side with plotdigitizer on the same single-curve figure (compare_plotdigitizer.py):
+  both errors in the name, csfmini's time against plotdigitizer's time as the target.
+"""
 
 from __future__ import annotations
 
@@ -9,11 +17,34 @@ from run import median_time
 
 def benchmarks(rng: np.random.Generator) -> list[tuple[str, float, float]]:
     """(name, median seconds, target seconds) of each benchmark."""
-    results = []
-    from csfmini.digitize import Calibration, synthetic_figure, trace_color
-    fig = synthetic_figure(kind="efficiency", rotation=0.5, jpeg_quality=85)  # 2000 x 1500 px
-    cal = Calibration.from_points(fig["corners"]["pixels"], fig["corners"]["values"])
-    results.append(("trace_color(): one curve, 2000 x 1500 image",
-                    median_time(lambda: trace_color(fig["image"], fig["colors"][1], cal), 7), 0.5))
+    import csfmini
+    from csfmini.digitize import Calibration, Digitization, synthetic_figure, trace_color, trace_curve
 
+    results = []
+    scan = synthetic_figure(style="catalog", rotation=0.8, blur=0.7, jpeg_quality=70)  # 2000 x 1500 px
+    cal = Calibration.from_points(scan["corners"]["pixels"], scan["corners"]["values"])
+    f = scan["functions"][1]
+    seed = cal.to_pixels([12.0, float(f(12.0))])
+    pts = trace_curve(scan["image"], cal, seed)
+    err = (pts[:, 1] - f(pts[:, 0])) / 60
+    results.append((f"trace_curve(): one black curve, 2000 x 1500 scan (rms {100 * np.sqrt(np.mean(err ** 2)):.3f} %, "
+                    f"max {100 * np.abs(err).max():.3f} % of span)", median_time(lambda: trace_curve(scan["image"], cal, seed), 7), 0.3))
+
+    fig = synthetic_figure(kind="efficiency", rotation=0.5, jpeg_quality=85)
+    cal2 = Calibration.from_points(fig["corners"]["pixels"], fig["corners"]["values"])
+    results.append(("trace_color(): one curve, 2000 x 1500 image",
+                    median_time(lambda: trace_color(fig["image"], fig["colors"][1], cal2), 7), 0.5))
+
+    pdf = csfmini.data_dir() / "figures" / "synthetic_catalog_page.pdf"
+    results.append(("Digitization.from_pdf(): one chart of the shipped page", median_time(lambda: Digitization.from_pdf(pdf, 1, 1), 5), 1.0))
+
+    try:
+        from compare_plotdigitizer import compare
+    except ImportError:  # pragma: no cover - plotdigitizer is in the bench extra
+        return results
+    c = compare()
+    ours, theirs = c["csfmini.trace_curve"], c["plotdigitizer"]
+    results.append((f"single black curve vs plotdigitizer: csfmini rms {ours['rms_percent']:.3f} % max {ours['max_percent']:.3f} %, "
+                    f"plotdigitizer rms {theirs['rms_percent']:.3f} % max {theirs['max_percent']:.3f} % "
+                    f"(csfmini's time; target: plotdigitizer's)", ours["median_seconds"], theirs["median_seconds"]))
     return results
