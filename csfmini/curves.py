@@ -191,6 +191,34 @@ def blocks(n: int) -> list[slice]:
     return [slice(s, min(s + BLOCK, n)) for s in range(0, n, BLOCK)] or [slice(0, 0)]
 
 
+def _uniform_pieces(xs: np.ndarray, coef: np.ndarray, most: int = 2048):
+    """The same piecewise cubic on a uniform grid, when the knots lie on one (within 1e-7 of a
+    step; at most ``most`` steps): each fine piece is its segment's polynomial shifted (Taylor) to
+    the piece's start, so evaluation finds the piece by arithmetic. None otherwise."""
+    span = float(xs[-1] - xs[0])
+    d = float(np.diff(xs).min())
+    for k in range(1, 65):
+        h = d / k
+        r = (xs - xs[0]) / h
+        steps = int(round(r[-1]))
+        if steps > most:
+            return None
+        if np.abs(r - np.round(r)).max() < 1e-7:
+            break
+    else:
+        return None
+    if steps == xs.size - 1:
+        return xs, coef
+    at = np.round(r).astype(int)
+    fine = xs[0] + np.arange(steps + 1) * (span / steps)
+    fine[at] = xs  # the data's knots exactly
+    seg = np.searchsorted(at, np.arange(steps), side="right") - 1
+    off = fine[:-1] - xs[seg]
+    c0, c1, c2, c3 = coef[:, seg]
+    shifted = np.array([c0 + off * (c1 + off * (c2 + off * c3)), c1 + off * (2 * c2 + 3 * c3 * off), c2 + 3 * c3 * off, c3])
+    return fine, shifted
+
+
 class _Locator:
     """Segment index k of query points among sorted knots (knots[k] <= q < knots[k+1], last one closed).
 
@@ -247,10 +275,11 @@ class _Locator:
             tmp = w.f(name, m)
             np.subtract(q, self.lo, out=tmp)
             tmp *= self.scale
-            np.clip(tmp, 0.0, self.top if self.mode == "uniform" else self.bins, out=tmp)
             if self.mode == "uniform":
+                np.clip(tmp, 0.0, self.top, out=tmp)
                 np.copyto(idx, tmp, casting="unsafe")
             else:
+                np.clip(tmp, 0.0, self.bins, out=tmp)
                 b = w.i(name + ":bin", m)
                 np.copyto(b, tmp, casting="unsafe")
                 self.table.take(b, out=idx, mode="clip")
@@ -337,8 +366,11 @@ class Curve:
             raise InvalidInputError(f"{x_name} values too close together for these {y_name} values to be interpolated "
                                     f"(x from {x[0]:g} to {x[-1]:g}, {x.size} points)")
         self._degree = 1 if method == "linear" else 3
-        self._locate = _Locator(self._xs)
-        for a in (self.x, self.y, self._xs, self._ys, self._coef):
+        # evaluation pieces: the data's segments, or a uniform refinement of them (same polynomial)
+        pieces = _uniform_pieces(self._xs, self._coef)
+        self._knots, self._pieces = pieces if pieces is not None else (self._xs, self._coef)
+        self._locate = _Locator(self._knots)
+        for a in (self.x, self.y, self._xs, self._ys, self._coef, self._knots, self._pieces):
             a.setflags(write=False)
 
     @property
@@ -387,13 +419,13 @@ class Curve:
         """(segment, dx) of a block of scaled points."""
         seg = self._locate.into(xs, w, name)
         dx = w.f(name + ":dx", xs.size)
-        self._xs.take(seg, out=dx, mode="clip")
+        self._knots.take(seg, out=dx, mode="clip")
         np.subtract(xs, dx, out=dx)
         return seg, dx
 
     def _poly_into(self, seg, dx, out: np.ndarray, w: Work) -> np.ndarray:
         """The polynomial in the scaled space at located points, into out (a kernel: no checks)."""
-        return _horner_into(self._coef, seg, dx, self._degree, out, w.f("horner", out.size))
+        return _horner_into(self._pieces, seg, dx, self._degree, out, w.f("horner", out.size))
 
     def _eval_scaled(self, xs: np.ndarray) -> np.ndarray:
         """The polynomial in the scaled space at 1-D scaled points (unchecked kernel)."""
@@ -435,8 +467,8 @@ class _Grid:
         c0 = first.curves[0]
         self.pscale = first.scale
         self.P = first.parameters.size
-        self.S = c0._xs.size - 1
-        self.xs = c0._xs
+        self.S = c0._knots.size - 1
+        self.xs = c0._knots
         self.xscale = c0.xscale
         self.p_locate = _Locator(first.parameters) if self.P > 1 else None
         # t along the parameter from natural logarithms (np.log is faster than np.log10; same t)
@@ -449,7 +481,7 @@ class _Grid:
         self.stride = max(self.P - 1, 1) * self.S
         self.yscale = [families[0][k].curves[0].yscale for k in range(self.K)]
         self.degree = max(c._degree for group in families for fam in group for c in fam.curves)
-        coef = np.array([[[c._coef for c in group[k].curves] for group in families] for k in range(self.K)])  # (K, G, P, 4, S)
+        coef = np.array([[[c._pieces for c in group[k].curves] for group in families] for k in range(self.K)])  # (K, G, P, 4, S)
         self.tables, self.log_rows = {}, {}
         for nk in range(1, self.K + 1):
             sub = coef[:nk]
@@ -475,8 +507,8 @@ class _Grid:
                     return False
                 ref = families[0][k].curves[0]
                 for c in fam.curves:
-                    if (c.xscale != c0.xscale or c.yscale != ref.yscale or c._xs.shape != c0._xs.shape
-                            or not np.array_equal(c._xs, c0._xs)):
+                    if (c.xscale != c0.xscale or c.yscale != ref.yscale or c._knots.shape != c0._knots.shape
+                            or not np.array_equal(c._knots, c0._knots)):
                         return False
         return True
 
@@ -504,9 +536,10 @@ class _Grid:
         cell += seg
         return cell, t, dx
 
-    def evaluate_into(self, where, group, nk: int, w: Work) -> np.ndarray:
-        """The first nk outputs at located points, as a (nk, m) scratch view; ``group`` (None, an int
-        or an int block) picks each point's family."""
+    def evaluate_into(self, where, group, nk: int, w: Work, outs=None):
+        """The first nk outputs at located points, as a (nk, m) scratch view, or written into the
+        arrays ``outs`` (one per output); ``group`` (None, an int or an int block) picks each point's
+        family."""
         cell, t, dx = where
         m = dx.size
         if group is not None and self.groups > 1:
@@ -538,10 +571,17 @@ class _Grid:
             if isinstance(logs, list):
                 y[logs] = part
         if t is None:
+            if outs is not None:
+                for row, out in zip(y, outs):
+                    np.copyto(out, row)
             return y
         lower, upper = y[:nk], y[nk:]
         upper -= lower
         upper *= t
+        if outs is not None:
+            for k, out in enumerate(outs):
+                np.add(upper[k], lower[k], out=out)
+            return outs
         upper += lower
         return upper
 
@@ -705,9 +745,7 @@ class FamilyStack:
         if self.grid is None or outputs != list(range(len(outputs))):
             self.fallback_into(group, p, x, outputs, outs)
             return
-        y = self.grid.evaluate_into(self.grid.locate_into(p, x, w), group, len(outputs), w)
-        for row, out in zip(y, outs):
-            np.copyto(out, row)
+        self.grid.evaluate_into(self.grid.locate_into(p, x, w), group, len(outputs), w, outs)
 
     def fallback_into(self, group, p, x, outputs, outs) -> None:
         if np.ndim(group) == 0:

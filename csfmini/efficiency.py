@@ -452,20 +452,21 @@ def _shaped(out: np.ndarray, shape) -> float | np.ndarray:
     return result(out.reshape(shape))
 
 
-def _check_ke(cs: CurveSet, alpha: np.ndarray, load_torque: np.ndarray, v: int) -> None:
-    """α below 1 must lie on the compensation curve (no extrapolation, no clamping)."""
+def _check_ke(cs: CurveSet, load_torque: np.ndarray, v: int) -> None:
+    """α = T / Tr below 1 must lie on the compensation curve (no extrapolation, no clamping)."""
     lo, hi = cs.ke.domain
-    if not alpha.size or (alpha.min() >= lo and (hi >= 1.0 or alpha.max() <= hi)):
+    Tr = cs.rated_torque[v]
+    if not load_torque.size or (load_torque.min() / Tr >= lo and (hi >= 1.0 or load_torque.max() / Tr <= hi)):
         return
-    below = alpha < 1.0
-    bad = below & ((alpha < lo) | (alpha > hi))
+    alpha = load_torque / Tr
+    bad = (alpha < 1.0) & ((alpha < lo) | (alpha > hi))
     if bad.any():
         k = int(np.argmax(bad))
         size, ratio = cs.pairs[v]
         raise OutOfRangeError(
             f"torque_ratio of efficiency compensation coefficient (figure 9) must lie in [{lo:g}, {hi:g}] "
             f"(or be >= 1, where Ke = 1), got {alpha[k]:.4g}: load_torque {load_torque[k]:g} N·m over the rated "
-            f"torque {cs.rated_torque[v]:g} N·m of CSF-{size}-{ratio}"
+            f"torque {Tr:g} N·m of CSF-{size}-{ratio}"
         )
 
 
@@ -585,7 +586,7 @@ def load_efficiency(size: int, ratio: int, input_speed, ambient_temperature, loa
     """
     cs, v, shape, (n, temp, T) = _prepare(size, ratio, input_speed, ambient_temperature, data_dir, load_torque=load_torque)
     cs.efficiency_family(v)._check(n, temp)
-    _check_ke(cs, T / cs.rated_torque[v], T, v)
+    _check_ke(cs, T, v)
     value, u = _load_efficiency_kernel(cs, v, n, temp, T)
     return CurveValue(_shaped(value, shape), _shaped(u, shape), cs.efficiency_source())
 
@@ -662,10 +663,11 @@ def input_torque(size: int, ratio: int, output_torque, input_speed, ambient_temp
     cs, v, shape, (n, temp, T) = _prepare(size, ratio, input_speed, ambient_temperature, data_dir,
                                           low_speed=low_speed, output_torque=output_torque)
     loaded = T > 0
-    if loaded.any():
+    every = bool(loaded.all())
+    if every or loaded.any():
         n = _check_curves(cs.efficiency_family(v), n, temp, low_speed)
-        _check_ke(cs, T[loaded] / cs.rated_torque[v], T[loaded], v)
-    if not loaded.all():
+        _check_ke(cs, T if every else T[loaded], v)
+    if not every:
         n = _check_curves(cs.no_load_family(v), n, temp, low_speed)
     out = _input_torque_kernel(cs, v, T, n, temp, pessimistic)
     if pessimistic and ((out <= 0) | ~np.isfinite(out)).any():
@@ -678,10 +680,11 @@ def _power_inputs(size, ratio, output_torque, input_speed, ambient_temperature, 
     as_array("input_speed", input_speed, "r/min", "positive")
     cs, v, shape, (n, temp, T) = _prepare(size, ratio, input_speed, ambient_temperature, data_dir, output_torque=output_torque)
     loaded = T > 0
-    if loaded.any():
+    every = bool(loaded.all())
+    if every or loaded.any():
         cs.efficiency_family(v)._check(n, temp)
-        _check_ke(cs, T[loaded] / cs.rated_torque[v], T[loaded], v)
-    if not loaded.all():
+        _check_ke(cs, T if every else T[loaded], v)
+    if not every:
         cs.no_load_family(v)._check(n, temp)
     return cs, v, shape, n, temp, T
 
