@@ -489,6 +489,9 @@ class _Grid:
                 sub = np.concatenate([sub[:, :, :-1], sub[:, :, 1:]], axis=0)
             rows = sub.shape[0]
             table = np.ascontiguousarray(np.moveaxis(sub, 3, 0).reshape(4, rows, -1))
+            for r in range(rows):  # log10 outputs: coefficients in natural-log units, so exp() follows
+                if self.yscale[r % nk] == "log":
+                    table[:, r] *= _LN10
             table.setflags(write=False)
             self.tables[nk] = table
             logs = [r for r in range(rows) if self.yscale[r % nk] == "log"]
@@ -565,11 +568,10 @@ class _Grid:
                 y += table[j].take(cell, axis=1, out=tmp, mode="clip")
         logs = self.log_rows[nk]
         if logs:
-            part = y[logs] if isinstance(logs, list) else y
-            part *= _LN10
-            np.exp(part, out=part)
             if isinstance(logs, list):
-                y[logs] = part
+                y[logs] = np.exp(y[logs])
+            else:
+                np.exp(y, out=y)
         if t is None:
             if outs is not None:
                 for row, out in zip(y, outs):
