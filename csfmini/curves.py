@@ -49,7 +49,7 @@ from .errors import InvalidInputError, OutOfRangeError
 from .variants import RATIOS, SIZES
 
 __all__ = ["Curve", "CurveFamily", "FamilyStack", "Work", "BLOCK", "blocks", "CurveValue", "CurveDataError", "CurveFile", "CURVE_NAMES", "CURVE_COLUMNS",
-           "CURVE_SCHEMA", "curve_dir", "curve_data", "read_curve"]
+           "CURVE_SCHEMA", "CURVE_LAYOUT", "curve_dir", "curve_data", "read_curve"]
 
 SCALES = ("linear", "log")
 METHODS = ("pchip", "linear")
@@ -828,13 +828,17 @@ CURVE_SCHEMA: dict[str, dict[str, _Column]] = {
 #: required columns of each curve file, in the shipped order
 CURVE_COLUMNS: dict[str, tuple[str, ...]] = {name: tuple(cols) for name, cols in CURVE_SCHEMA.items()}
 _OPTIONAL = ("source",)
-#: (columns that pick one curve, the curve's x column) of each file
-_CURVES_OF = {
-    "efficiency": (("size", "ratio", "input_speed_rpm"), "ambient_temperature_C"),
-    "efficiency_compensation": ((), "torque_ratio"),
-    "no_load_running_torque": (("size", "input_speed_rpm"), "ambient_temperature_C"),
-    "input_shaft_load_1U": (("size",), "axial_load_N"),
+#: the roles of each file's columns: x, y and uncertainty of a curve, and the parameters that pick
+#: one curve (e.g. size, ratio, input speed); the one schema a digitization is written in
+CURVE_LAYOUT: dict[str, dict] = {
+    "efficiency": dict(x="ambient_temperature_C", y="efficiency_percent", uncertainty="uncertainty_percent",
+                       parameters=("size", "ratio", "input_speed_rpm")),
+    "efficiency_compensation": dict(x="torque_ratio", y="compensation_coefficient", uncertainty="uncertainty", parameters=()),
+    "no_load_running_torque": dict(x="ambient_temperature_C", y="no_load_running_torque_Ncm", uncertainty="uncertainty_Ncm",
+                                   parameters=("size", "input_speed_rpm")),
+    "input_shaft_load_1U": dict(x="axial_load_N", y="radial_load_N", uncertainty="uncertainty_N", parameters=("size",)),
 }
+_CURVES_OF = {name: (layout["parameters"], layout["x"]) for name, layout in CURVE_LAYOUT.items()}
 #: percent columns whose values all <= 1 mean fractions were given
 _PERCENT = {"efficiency": "efficiency_percent"}
 

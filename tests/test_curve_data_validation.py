@@ -275,3 +275,16 @@ def test_a_stable_file_is_not_read_again(tmp_path, monkeypatch):
     assert not calls
     path.write_bytes(path.read_bytes().replace(b",50.0,", b",55.0,"))
     assert read_curve("efficiency", tmp_path).frame["efficiency_percent"].iloc[0] == 55.0 and calls
+
+
+def test_one_schema_of_the_curve_files():
+    """CURVE_LAYOUT (roles), CURVE_COLUMNS (order) and CURVE_SCHEMA (valid values) describe the same
+    columns, and the digitizer writes that layout."""
+    from csfmini import digitize
+
+    for name in CURVE_NAMES:
+        layout = curves.CURVE_LAYOUT[name]
+        assert set(CURVE_COLUMNS[name]) == {*layout["parameters"], layout["x"], layout["y"], layout["uncertainty"], "source"}
+        assert tuple(curves.CURVE_SCHEMA[name]) == CURVE_COLUMNS[name]
+        if isinstance(getattr(digitize, "CURVE_COLUMNS", None), dict) and name in digitize.CURVE_COLUMNS:
+            assert digitize.CURVE_COLUMNS[name] == layout
