@@ -414,10 +414,14 @@ class Gear:
     def positioning_budget(self, torque: float, *, oldham: bool = True) -> pd.Series:
         """Angular error budget of a reversing axis at a torque amplitude [rad].
 
-        Windup θ(T) (Tables 14-16), lost motion under a reversal ±T (2θ + hysteresis + backlash,
-        :func:`csfmini.lost_motion`), hysteresis (Table 17), backlash of the Oldham coupling
-        (Table 18; 0 with ``oldham=False``, the "Direct Drive" version), positioning accuracy
-        (catalog p. 19), and their sum as the worst case.
+        Windup θ(T) (Tables 14-16, typical), hysteresis h (Table 17, typical, for ± rated torque),
+        backlash b of the Oldham coupling (Table 18, a maximum; 0 with ``oldham=False``, the
+        "Direct Drive" version), lost motion under the reversal ±T, max(2θ, h) + b
+        (:func:`csfmini.lost_motion`: the hysteresis lies inside the windup loop, so it is not
+        added again), the play at rest after a reversal h + b, positioning accuracy (catalog
+        p. 19, measured without reversing, so it holds no lost motion), and the worst case: lost
+        motion + positioning accuracy, added arithmetically because both are systematic errors.
+        The worst case mixes typical values and maxima: a bound to design with, not a guarantee.
 
         Parameters
         ----------
@@ -429,14 +433,14 @@ class Gear:
         Returns
         -------
         pandas.Series
-            Entries ``windup``, ``hysteresis``, ``backlash``, ``lost_motion``,
+            Entries ``windup``, ``hysteresis``, ``backlash``, ``lost_motion``, ``rest_play``,
             ``positioning_accuracy``, ``worst_case`` [rad].
 
         Examples
         --------
         >>> b = gear("CSF-14-50-1U").positioning_budget(4.0)
-        >>> round(units.to_arcmin(b["lost_motion"]), 2)
-        10.04
+        >>> round(units.to_arcmin(b["lost_motion"]), 2), round(units.to_arcmin(b["rest_play"]), 2)
+        (9.05, 1.6)
         """
         s = self.stiffness
         if oldham:
@@ -453,7 +457,8 @@ class Gear:
         lost = lost_motion(torque, s.T1, s.T2, s.K1, s.K2, s.K3, hysteresis=self.hysteresis, backlash=backlash)
         return pd.Series({
             "windup": abs(windup), "hysteresis": self.hysteresis, "backlash": backlash, "lost_motion": lost,
-            "positioning_accuracy": self.positioning_accuracy, "worst_case": lost + self.positioning_accuracy,
+            "rest_play": self.hysteresis + backlash, "positioning_accuracy": self.positioning_accuracy,
+            "worst_case": lost + self.positioning_accuracy,
         }, name=f"{self.code} at ±{torque:g} N·m [rad]")
 
     def input_shaft_allowable_radial_load(self, axial_load, *, return_uncertainty: bool = False, data_dir=None):

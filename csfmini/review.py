@@ -23,6 +23,7 @@ from .duty import DutyCycle
 from .errors import CatalogError
 from .gear import gear, gears
 from .selection import check, operating_point, select
+from .stiffness import torsion_angle
 from ._display import show as _show
 
 __all__ = ["DesignReview", "PHASES"]
@@ -160,7 +161,6 @@ class DesignReview:
         fig = Figure(figsize=(11, 3.2))
         ax1, ax2, ax3 = fig.subplots(1, 3)
         s = g.stiffness
-        from .stiffness import torsion_angle
 
         peak = self.duty.peak_torque
         T = np.linspace(0, max(peak, s.T2) * 1.1, 100)

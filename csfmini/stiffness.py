@@ -109,14 +109,18 @@ def torque_for_angle(angle, T1, T2, K1, K2, K3):
 
 
 def lost_motion(torque, T1, T2, K1, K2, K3, hysteresis=0.0, backlash=0.0):
-    """Angular play of the output under a torque reversal ±T: windup both ways, hysteresis, backlash.
+    """Angular play of the output under a torque reversal ±T: the windup both ways and the backlash,
+    never less than the hysteresis play at rest.
 
-    lost motion = θ(+T) - θ(-T) + hysteresis + backlash = 2 θ(|T|) + hysteresis + backlash.
+    lost motion = max(θ(+T) - θ(-T), hysteresis) + backlash = max(2 θ(|T|), h) + b.
 
-    The hysteresis loss (Table 17) is the width of the torque-windup loop at zero torque for a
-    load cycle to ± rated torque; the backlash (Table 18) is that of the Oldham coupling (zero for
-    a "Direct Drive" version without it). The sum is the positioning budget of a reversing axis;
-    add the positioning accuracy (catalog p. 19) for the error over a revolution.
+    The hysteresis loss h (Table 17, a typical value) is the width of the torque-windup loop at
+    zero torque for a load cycle to ± rated torque. That loop lies inside its tips ±θ(T), so
+    under a reversal ±T the play is 2θ(|T|) + b and the hysteresis is part of it, not added to
+    it (adding it counts it twice); after the load is removed the play at rest is h + b, which
+    is why lost motion is never taken below it. The backlash b (Table 18, a maximum) is that of
+    the Oldham coupling (zero for a "Direct Drive" version without it). Add the positioning
+    accuracy (catalog p. 19, measured without reversing) for the error over a revolution.
 
     Parameters
     ----------
@@ -125,9 +129,9 @@ def lost_motion(torque, T1, T2, K1, K2, K3, hysteresis=0.0, backlash=0.0):
     T1, T2, K1, K2, K3 : array_like
         Stiffness model (see :func:`torsion_angle`) [N·m], [N·m/rad].
     hysteresis : array_like, optional
-        Hysteresis loss [rad], >= 0.
+        Hysteresis loss h [rad], >= 0.
     backlash : array_like, optional
-        Backlash [rad], >= 0.
+        Backlash b [rad], >= 0.
 
     Returns
     -------
@@ -136,14 +140,18 @@ def lost_motion(torque, T1, T2, K1, K2, K3, hysteresis=0.0, backlash=0.0):
 
     Examples
     --------
+    CSF-14-50 at ±0.5 N·m: 2θ = 3.497e-4 rad exceeds h = 2.9e-4 rad; with b = 1.75e-4 rad:
+
     >>> round(lost_motion(0.5, 2.0, 6.9, 2860.0, 3780.0, 4400.0, hysteresis=2.9e-4, backlash=17.5e-5), 6)
-    0.000815
+    0.000525
+    >>> round(lost_motion(0.1, 2.0, 6.9, 2860.0, 3780.0, 4400.0, hysteresis=2.9e-4, backlash=17.5e-5), 6)  # h governs
+    0.000465
     """
     h = as_array("hysteresis", hysteresis, "rad", "nonnegative")
     b = as_array("backlash", backlash, "rad", "nonnegative")
     windup = np.asarray(torsion_angle(np.abs(as_array("torque", torque, "N*m")), T1, T2, K1, K2, K3))
     windup, h, b = broadcast(windup=windup, hysteresis=h, backlash=b)
-    return result(2.0 * windup + h + b)
+    return result(np.maximum(2.0 * windup, h) + b)
 
 
 def _natural_frequency(K1, J):

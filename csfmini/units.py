@@ -25,6 +25,8 @@ from typing import Any
 
 import numpy as np
 
+from .errors import InvalidInputError
+
 __all__ = [
     "INCH", "LBF", "INLB", "ARCMIN", "ARCSEC",
     "to_inlb", "from_inlb", "to_Ncm", "from_Ncm",
@@ -459,8 +461,6 @@ def _bare_frequency(value) -> bool:
 
 
 def _convert(value: Any, unit: str, name: str | None) -> Any:
-    from .errors import InvalidInputError
-
     expression, kind = _PINT_UNITS[unit]
     reg = value._REGISTRY
     label = name or "value"

@@ -108,6 +108,12 @@ def code_of(size: int, ratio: int, model: str | None = None) -> str:
     return f"CSF-{size}-{ratio}" + (f"-{model}" if model else "")
 
 
+def _e(value, exponent: int) -> float:
+    """A table cell printed in units of 10**exponent, in SI: decimal scaling, so 0.286 x 1e4 is
+    2860.0 and not 2859.9999999999995."""
+    return float(f"{float(value)!r}e{exponent}")
+
+
 def _class_key(values, ratio: int) -> int:
     """The largest table ratio <= ratio: rows "50+" or "80 and up" serve the higher ratios."""
     return max(v for v in values if v <= ratio)
@@ -141,8 +147,8 @@ def variant_table() -> pd.DataFrame:
     Examples
     --------
     >>> t = variant_table()
-    >>> t.loc["CSF-8-100-1U", ["K1", "backlash"]].round(7).tolist()
-    [720.0, 8.7e-05]
+    >>> t.loc["CSF-8-100-1U", ["K1", "backlash"]].tolist(), float(t.loc["CSF-14-50-1U", "K1"])
+    ([720.0, 8.7e-05], 2860.0)
     """
     rating = table("rating").set_index(["size", "ratio"])
     ratchet = table("ratcheting_torque").set_index(["size", "ratio"])["ratcheting_torque_Nm"]
@@ -187,10 +193,10 @@ def variant_table() -> pd.DataFrame:
                 "buckling_torque": float(buckling.loc[size]),
                 "stiffness_table": stiffness_table,
                 "T1": float(s["T1_Nm"]), "T2": float(s["T2_Nm"]),
-                "K1": float(s["K1_x1e4_Nm_per_rad"]) * 1e4, "K2": float(s["K2_x1e4_Nm_per_rad"]) * 1e4,
-                "K3": float(s["K3_x1e4_Nm_per_rad"]) * 1e4,
-                "hysteresis": float(hyst.loc[(hkey, size)]) * 1e-4,
-                "backlash": float(back.loc[(ratio, size)]) * 1e-5 if (ratio, size) in back.index else np.nan,
+                "K1": _e(s["K1_x1e4_Nm_per_rad"], 4), "K2": _e(s["K2_x1e4_Nm_per_rad"], 4),
+                "K3": _e(s["K3_x1e4_Nm_per_rad"], 4),
+                "hysteresis": _e(hyst.loc[(hkey, size)], -4),
+                "backlash": _e(back.loc[(ratio, size)], -5) if (ratio, size) in back.index else np.nan,
                 "positioning_accuracy": units.from_arcmin(float(acc.loc[(akey, size)])),
                 "starting_torque": units.from_Ncm(float(start.loc[(size, ratio)])),
                 "backdriving_torque": float(backdrive.loc[(size, ratio)]),
@@ -200,8 +206,8 @@ def variant_table() -> pd.DataFrame:
                 "axial_force_coefficient": float(axial.loc[fkey, "coefficient"]),
                 "pitch_diameter": units.from_mm(float(b["pitch_diameter_mm"])),
                 "offset": units.from_mm(float(b["offset_mm"])),
-                "dynamic_rating": float(b["dynamic_rating_x100N"]) * 100.0,
-                "static_rating": float(b["static_rating_x100N"]) * 100.0,
+                "dynamic_rating": _e(b["dynamic_rating_x100N"], 2),
+                "static_rating": _e(b["static_rating_x100N"], 2),
                 "allowable_moment": float(b["allowable_moment_Nm"]),
                 "moment_stiffness": float(b["moment_stiffness_Nm_per_rad"]),
                 # Table 13 defines the radial load at the middle of an output shaft: 1U and 2XH-J only

@@ -17,14 +17,17 @@ import ipywidgets as widgets
 import numpy as np
 import pandas as pd
 
-from . import units
+from . import bearing, units
+from .bearing import LOAD_FACTOR_RANGE
 from .catalog import source
 from ._display import show as _show
 from .digitizer_widget import DigitizerWidget
 from .duty import DutyCycle
-from .gear import MODELS, RATIOS, SIZES, Gear
+from .errors import OutOfRangeError
+from .gear import MODELS, RATIOS, SIZES, Gear, gear, gears
 from .options import SelectionOptions
 from .selection import select
+from .stiffness import torsion_angle
 from .strainwave import StrainWaveDrawing, strain_wave_geometry
 
 __all__ = ["VariantBrowser", "SelectionExplorer", "StiffnessExplorer", "BearingExplorer",
@@ -413,13 +416,12 @@ class StiffnessExplorer:
 
     ``result`` is :meth:`csfmini.Gear.positioning_budget` at the slider's torque amplitude, in
     arc-min and rad, with the basis of each entry: the catalog's qualifier (typical stiffness and
-    hysteresis, maximum backlash, accuracy measured without reversing) and how sums are formed.
-    The row ``lost_motion_loop`` is the reading of notebook 03: the hysteresis loop of Table 17
-    lies inside the tips ±θ(T), so the peak-to-peak play is 2θ(T) + backlash.
+    hysteresis, maximum backlash, accuracy measured without reversing) and how sums are formed:
+    the hysteresis loop of Table 17 lies inside the tips ±θ(T), so the play under a reversal is
+    max(2θ(T), h) + backlash and the play at rest after it h + backlash.
     """
 
     def __init__(self, code: str = "CSF-14-50-1U", torque: float = 4.0):
-        from .gear import gear, gears
 
         self.variant = widgets.Dropdown(options=[g.code for g in gears()], value=gear(code).code, description="variant")
         self.torque = widgets.FloatSlider(value=torque, min=0.0, max=60.0, step=0.1, description="±T [N·m]")
@@ -430,7 +432,6 @@ class StiffnessExplorer:
         self.update()
 
     def update(self) -> pd.DataFrame:
-        from .gear import gear
 
         g = gear(self.variant.value)
         oldham = True
@@ -439,17 +440,15 @@ class StiffnessExplorer:
         except KeyError:  # Table 18 has no size 5: no Oldham backlash to add
             oldham = False
             budget = g.positioning_budget(self.torque.value, oldham=False)
-        budget = budget.copy()
-        budget["lost_motion_loop"] = 2.0 * budget["windup"] + budget["backlash"]
         typical, maximum = catalog_note("torsional_stiffness", "qualifier"), catalog_note("backlash", "qualifier")
         basis = {
             "windup": f"θ(T) on the three-segment curve, Tables 14-16: {typical}",
             "hysteresis": f"Table 17, loop between ± rated torque: {catalog_note('hysteresis', 'qualifier')}",
             "backlash": f"Table 18, Oldham coupling: {maximum}" if oldham else "no Oldham coupling (Table 18 has no size 5): 0",
-            "lost_motion": "csfmini.lost_motion: 2·windup + hysteresis + backlash (counts the hysteresis once more than the loop holds)",
+            "lost_motion": "csfmini.lost_motion: max(2·windup, hysteresis) + backlash (the loop lies between the tips ±θ(T))",
+            "rest_play": "hysteresis + backlash: the play at rest after a reversal",
             "positioning_accuracy": f"p. 19: {catalog_note('positioning_accuracy', 'condition')}",
-            "worst_case": "lost_motion + positioning_accuracy, added as a worst case",
-            "lost_motion_loop": "2·windup + backlash: the hysteresis loop lies between the tips ±θ(T)",
+            "worst_case": "lost_motion + positioning_accuracy, added as a worst case (both systematic)",
         }
         self.result = pd.DataFrame({
             "value [arc-min]": [round(units.to_arcmin(v), 3) for v in budget.to_numpy()],
@@ -487,7 +486,6 @@ def torsion_curve(stiffness, max_torque: float, points: int = 201) -> pd.DataFra
     >>> c["windup_arcmin"].round(2).tolist()
     [0.0, 1.2, 2.4, 3.31, 4.22]
     """
-    from .stiffness import torsion_angle
 
     s = stiffness
     T = np.linspace(0.0, max_torque, points)
@@ -530,8 +528,6 @@ def hysteresis_loop(stiffness, hysteresis: float, torque: float, points: int = 1
     >>> bool(loop.iloc[0]["windup_arcmin"] == loop.iloc[-1]["windup_arcmin"])  # closed
     True
     """
-    from .errors import OutOfRangeError
-    from .stiffness import torsion_angle
 
     if not np.isfinite(torque) or torque <= 0:
         raise OutOfRangeError(f"torque must be a finite amplitude > 0 [N·m], got {torque!r}")
@@ -573,8 +569,6 @@ class BearingExplorer:
     def __init__(self, code: str = "CSF-11-50-1U", radial_load: float = 50.0, axial_load: float = 20.0,
                  radial_arm: float = 0.020, axial_arm: float = 0.0, output_speed: float = 30.0,
                  load_factor: float = 1.0):
-        from .bearing import LOAD_FACTOR_RANGE
-        from .gear import gear, gears
 
         self.variant = widgets.Dropdown(options=[g.code for g in gears()], value=gear(code).code, description="variant")
         self.radial = widgets.FloatSlider(value=radial_load, min=0.0, max=600.0, step=5.0, description="Fr [N]")
@@ -592,8 +586,6 @@ class BearingExplorer:
         self.update()
 
     def update(self) -> pd.Series:
-        from . import bearing
-        from .gear import gear
 
         g = gear(self.variant.value)
         ob = g.output_bearing

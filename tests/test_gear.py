@@ -174,7 +174,8 @@ def test_positioning_budget():
     b = gear("CSF-14-50-1U").positioning_budget(4.0)
     windup = 2.0 / 2860 + 2.0 / 3780
     assert b["windup"] == pytest.approx(windup)
-    assert b["lost_motion"] == pytest.approx(2 * windup + 2.9e-4 + 17.5e-5)
+    assert b["lost_motion"] == pytest.approx(2 * windup + 17.5e-5)  # the hysteresis lies inside 2θ
+    assert b["rest_play"] == pytest.approx(2.9e-4 + 17.5e-5)
     assert b["worst_case"] == pytest.approx(b["lost_motion"] + csfmini.units.from_arcmin(1.5))
     assert gear("CSF-14-50-1U").positioning_budget(4.0, oldham=False)["backlash"] == 0.0
     with pytest.raises(CatalogError, match="oldham=False"):

@@ -94,9 +94,9 @@ def test_stiffness_explorer():
     w.torque.value = 4.0
     r = w.result
     assert r.loc["windup", "value [arc-min]"] == pytest.approx(4.223, abs=1e-3)  # about 4.2 arc-min
-    # 2 · 4.223 + 0.997 (Table 17, 2.9e-4 rad) + 0.602 (Table 18, 17.5e-5 rad) = 10.044 arc-min
-    assert r.loc["lost_motion", "value [arc-min]"] == pytest.approx(10.044, abs=1e-3)
-    assert r.loc["lost_motion_loop", "value [arc-min]"] == pytest.approx(2 * 4.223 + 0.602, abs=2e-3)
+    # max(2 · 4.223, 0.997 (Table 17, 2.9e-4 rad)) + 0.602 (Table 18, 17.5e-5 rad) = 9.047 arc-min
+    assert r.loc["lost_motion", "value [arc-min]"] == pytest.approx(2 * 4.223 + 0.602, abs=2e-3)
+    assert r.loc["rest_play", "value [arc-min]"] == pytest.approx(0.997 + 0.602, abs=2e-3)
     assert "typical values" in r.loc["windup", "basis"] and "maximum values" in r.loc["backlash", "basis"]
     assert "without reversing" in r.loc["positioning_accuracy", "basis"]
     w.variant.value = "CSF-5-30-1U"  # no Oldham backlash in Table 18 for size 5: budget without it
