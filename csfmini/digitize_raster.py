@@ -96,7 +96,7 @@ def background_color(image, _checked: bool = False) -> np.ndarray:
     return np.median(img[::step, ::step].reshape(-1, 3), axis=0)
 
 
-def coverage(image, color, tolerance: float = 0.2, background=None, _checked: bool = False) -> np.ndarray:
+def coverage(image, color, tolerance: float = 0.2, background=None) -> np.ndarray:
     """Each pixel's share of ink of ``color`` over the background, in [0, 1].
 
     A pixel p is read as background + a (color - background); a is its coverage. A pixel further
@@ -125,10 +125,14 @@ def coverage(image, color, tolerance: float = 0.2, background=None, _checked: bo
     >>> float(coverage(img, "black")[4, 0])
     0.75
     """
+    return _coverage(_rgb(image), color, tolerance, background)
+
+
+def _coverage(img: np.ndarray, color, tolerance: float, background=None) -> np.ndarray:
+    """:func:`coverage` of an image already checked by ``_rgb``."""
     from .digitize import parse_color
 
     DigitizeError, ColorNotFoundError = _errors()
-    img = image if _checked else _rgb(image)
     if not (0 < tolerance <= 1):
         raise DigitizeError(f"tolerance must lie in (0, 1] (RGB distance / sqrt 3), got {tolerance!r}")
     c = parse_color(color).astype(np.float32)
@@ -378,7 +382,7 @@ class _Scene:
         self.H, self.W = self.image.shape[:2]
         self.calibration, self.min_fraction, self._frame = calibration, min_fraction, None
         self.dark = float(np.max(parse_color(color))) < 0.25
-        self.a = coverage(self.image, color, tolerance, _checked=True)
+        self.a = _coverage(self.image, color, tolerance)
         if calibration is None:  # no axis directions: no grid to remove
             self.grid = {"horizontal": [], "vertical": [], "normal_h": np.array([0.0, 1.0]), "normal_v": np.array([1.0, 0.0]),
                          "mask": np.zeros(self.a.shape, bool)}
