@@ -618,7 +618,7 @@ def _explain(c: Check, value: float, limit: float, m: float) -> str:
         text = f"{c.value} {value:.4g}{unit} exceeds the {c.limit}, {limit:.4g}{unit}: margin {100 * m:.1f} %"
     else:
         text = f"{c.value} {value:.4g}{unit} falls short of the {c.limit}, {limit:.4g}{unit}: margin {100 * m:.1f} %"
-    return f"{text} ({c.remark})" if c.remark else text
+    return f"{text}; {c.remark}" if c.remark else text
 
 
 def check(gear, duty: DutyCycle, options: SelectionOptions | None = None, **overrides) -> CheckReport:
@@ -647,9 +647,9 @@ def check(gear, duty: DutyCycle, options: SelectionOptions | None = None, **over
     >>> duty = DutyCycle([3.0, 0.5, -3.0, 0.0], [30, 60, 30, 0], [0.1, 0.4, 0.1, 0.4])
     >>> print(check(gear("CSF-5-100-1U"), duty))
     CSF-5-100-1U: FAILS
-      - average load torque 1.765 N·m exceeds the limit for average torque (Table 2), 0.94 N·m: margin -46.8 %
+      - average load torque 1.765 N·m exceeds the limit for average torque (Table 2), 0.94 N·m: margin -46.7 %
       - peak torque of the phases 3 N·m exceeds the limit for repeated peak torque (Table 2), 1.4 N·m: margin -53.3 %
-      - wave generator life (equation 9) 183.3 h falls short of the required life, 7000 h: margin -97.4 %
+      - wave generator life (equation 9) 183.3 h falls short of the required life, 7000 h: margin -97.4 %; rated torque at 2000 r/min input (line 157)
     """
     if not isinstance(duty, DutyCycle):
         raise InvalidInputError(f"duty must be a DutyCycle, got {type(duty).__name__}")

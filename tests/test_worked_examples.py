@@ -130,7 +130,8 @@ def test_selection_example_explained():
     report = csfmini.gear("CSF-8-100-1U").check(pick_and_place(), max_motor_speed=6000)
     assert not report.passes
     assert report.explanations == [
-        "wave generator life (equation 9) 6516 h falls short of the required life, 7000 h: margin -6.9 %"]
+        "wave generator life (equation 9) 6516 h falls short of the required life, 7000 h: margin -6.9 %; "
+        "rated torque at 2000 r/min input (line 157)"]
 
 
 # -- our output bearing example -------------------------------------------------------------------
