@@ -9,10 +9,6 @@ STAMP  := $(VENV)/.installed
 # and images), pint, the tests, the docs site and the benchmarks' reference tool.
 EXTRAS := notebook,digitize,units,test,docs,bench
 
-# The docs site serves MathJax from a local copy (no CDN): this wheel ships MathJax 2.7. It belongs
-# in the docs extra of pyproject.toml; until it is there, the docs target installs it.
-DOCS_PACKAGES := jupyter-server-mathjax==0.2.6
-DOCS_STAMP    := $(VENV)/.docs-installed
 # Notebooks get matplotlib's inline backend from the kernel's environment, not from a
 # matplotlib.use() line in the reader's first cell (ipykernel's default, made explicit so a
 # MPLBACKEND set in the caller's shell cannot change the stored outputs).
@@ -51,11 +47,7 @@ bench: $(STAMP)
 
 # The documentation site, offline (stored notebook outputs, no intersphinx, no CDN); warnings are
 # errors. Then its browser check.
-$(DOCS_STAMP): $(STAMP)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check -c environment.txt $(DOCS_PACKAGES)
-	touch $(DOCS_STAMP)
-
-docs: $(DOCS_STAMP)
+docs: $(STAMP)
 	$(BIN)/sphinx-build -W --keep-going -b html docs docs/_build/html
 	$(BIN)/python -m pytest tests/test_docs_site.py -p no:cacheprovider
 
