@@ -70,7 +70,6 @@ def parse_tick_label(text: str):
     [-10.0, 0.5, 1000.0, 0.01, 1000.0, None]
     """
     t = str(text).strip().replace("\u2212", "-").replace("\u2013", "-").replace("\u00a0", "").replace(" ", "")
-    m = re.fullmatch(r"([-+]?\d+(?:[.,]\d+)?)(?:[x×·]?10)?(\^|\*\*)?([-+]?\d+)?", t)
     if re.fullmatch(r"[-+]?\d+(?:[.,]\d+)?", t):
         return float(t.replace(",", "."))
     if re.fullmatch(r"[-+]?\d+(?:\.\d+)?[eE][-+]?\d+", t):

@@ -11,8 +11,6 @@ import html
 import ipywidgets as widgets
 import numpy as np
 
-from ._display import show as _show  # noqa: F401  (re-exported for the notebooks)
-
 __all__ = ["DigitizerWidget"]
 
 #: Residuals above this share of the axis span make the widget look for a mis-clicked reference
