@@ -310,11 +310,14 @@ def _phrases(words: list[dict]) -> list[dict]:
     return out
 
 
-def _snap(centre: float, positions: np.ndarray, reach: float) -> tuple[float, bool]:
-    if len(positions):
-        k = int(np.argmin(np.abs(positions - centre)))
-        if abs(positions[k] - centre) <= reach:
-            return float(positions[k]), True
+def _snap(centre: float, positions, reach: float) -> tuple[float, bool]:
+    """The nearest candidate within ``reach`` [pt], from the first group that has one (ticks, grid, frame)."""
+    for group in positions:
+        group = np.asarray(group, float)
+        if len(group):
+            k = int(np.argmin(np.abs(group - centre)))
+            if abs(group[k] - centre) <= reach:
+                return float(group[k]), True
     return float(centre), False
 
 
@@ -372,6 +375,19 @@ def _axis(labels: list[dict], which: str, box, vlines: np.ndarray, hlines: np.nd
         values = np.array([t["value"] for t in ticks])
         positions = np.array([t["position"] for t in ticks])
         fit = _fit_scale(values, positions)
+        if fit is not None and len(ticks) >= 3 and float(np.abs(fit[3]).max()) > 0.3:
+            # a label snapped to the wrong line: place each where the others put it, and snap again
+            cands = vlines if which == "x" else hlines
+            for i, t in enumerate(ticks):
+                keep = np.arange(len(ticks)) != i
+                other = _fit_scale(values[keep], positions[keep])
+                if other is None:
+                    continue
+                v = np.log10(t["value"]) if other[0] == "log" and t["value"] > 0 else t["value"]
+                pos, snapped = _snap(other[1] * v + other[2], [np.concatenate([np.asarray(g, float) for g in cands])], 1.0)
+                if snapped:
+                    t["position"], positions[i] = pos, pos
+            fit = _fit_scale(values, positions)
         if fit is not None:
             scale, a, b, res = fit
             axis.update(scale=scale, slope=a, intercept=b, max_residual_pt=float(np.abs(res).max()))
@@ -380,15 +396,18 @@ def _axis(labels: list[dict], which: str, box, vlines: np.ndarray, hlines: np.nd
 
 def _chart(page, box, strokes, words, index: int) -> dict:
     x0, t0, x1, b0 = box
-    vl, hl = [], []
+    # where labels may point: tick marks first, then grid lines, then the frame's own edges
+    vt, vg, ht, hg = [], [], [], []
+    fw, fh = x1 - x0, b0 - t0
     for s in strokes:
         for pts in s["pieces"]:
             kind = _axis_parallel(pts)
-            if kind == "v" and pts[:, 0].min() >= x0 - 1 and pts[:, 0].max() <= x1 + 1 and pts[:, 1].max() >= b0 - 1 and pts[:, 1].min() <= b0 + 10:
-                vl.append(float(pts[0, 0]))
-            if kind == "h" and pts[:, 1].min() >= t0 - 1 and pts[:, 1].max() <= b0 + 1 and pts[:, 0].min() <= x0 + 1 and pts[:, 0].max() >= x0 - 10:
-                hl.append(float(pts[0, 1]))
-    vlines, hlines = np.unique(np.round(vl, 4)), np.unique(np.round(hl, 4))
+            if kind == "v" and x0 - 1 <= pts[0, 0] <= x1 + 1 and pts[:, 1].max() >= b0 - 1 and pts[:, 1].min() <= b0 + 10:
+                (vt if np.ptp(pts[:, 1]) < 0.1 * fh else vg).append(float(pts[0, 0]))
+            if kind == "h" and t0 - 1 <= pts[0, 1] <= b0 + 1 and pts[:, 0].min() <= x0 + 1 and pts[:, 0].max() >= x0 - 10:
+                (ht if np.ptp(pts[:, 0]) < 0.1 * fw else hg).append(float(pts[0, 1]))
+    vlines = [np.unique(np.round(v, 4)) for v in (vt, vg, [x0, x1])]
+    hlines = [np.unique(np.round(h, 4)) for h in (ht, hg, [t0, b0])]
     xa = _axis(words, "x", box, vlines, hlines)
     ya = _axis(words, "y", box, vlines, hlines)
     tick_ids = {id(w) for w in words for ax in (xa, ya) for t in ax["ticks"] if t["bbox"] == (w["x0"], w["top"], w["x1"], w["bottom"])}

@@ -234,3 +234,28 @@ def test_importing_csfmini_stays_light():
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.strip()
     assert out == "[]"
     assert csfmini.digitize.pdf_figures is pdf_figures
+
+
+@pytest.mark.parametrize("fonttype", [3, 42])
+def test_default_matplotlib_pdfs_frames_of_lines_and_labels_near_the_frame(tmp_path, fonttype):
+    """matplotlib's defaults: Type 3 fonts, automatic limits (the "0" label sits 1.8 pt from the
+    frame's edge, nearer than from its own tick, and is snapped to the tick); no axes rectangle
+    (the frame is four lines)."""
+    import matplotlib
+    from matplotlib.figure import Figure
+
+    x = np.linspace(0, 10, 50)
+    with matplotlib.rc_context({"pdf.fonttype": fonttype}):
+        fig = Figure(figsize=(6, 4))
+        ax = fig.add_axes([0.14, 0.14, 0.8, 0.76])
+        ax.patch.set_visible(False)
+        ax.grid(True, color="black", linewidth=0.4)
+        ax.plot(x, 1 + x ** 1.5, color="black")
+        ax.plot(x, 5 + x, "k--")
+        ax.text(8, 11, "curve B")
+        fig.savefig(tmp_path / "d.pdf", format="pdf")
+    rec = Digitization.from_pdf(tmp_path / "d.pdf")
+    assert list(rec.datasets) == ["curve 1", "curve B"]  # top to bottom; the label names the curve beside it
+    upper, lower = (rec.values(n) for n in rec.datasets)
+    assert np.abs(upper[:, 1] - (1 + np.clip(upper[:, 0], 0, None) ** 1.5)).max() < 1e-3
+    assert np.abs(lower[:, 1] - (5 + lower[:, 0])).max() < 1e-3
