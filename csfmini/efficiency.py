@@ -6,7 +6,9 @@ compensation coefficient Ke(α) of figure 9, α = load torque / rated torque, an
 α >= 1 (:func:`compensated_efficiency`; :func:`load_efficiency` applies the same kernel to the
 curves). The curves (efficiency over ambient temperature per input speed, Ke(α), no-load running
 torque) are figures the catalog text lacks: the shipped data are estimates with an uncertainty
-(``data/curves``; a user's digitization replaces them, see :func:`csfmini.curves.curve_dir`).
+(``data/curves``; a user's digitization replaces them, see :func:`csfmini.curves.curve_dir`). The
+catalog's one worked example is ``data/DERIVATIONS.md#efficiency-example``, the ratio
+compensation of the no-load torque ``data/DERIVATIONS.md#no-load-running-torque-compensation``.
 
 Every public function checks its input and calls an unchecked vectorized kernel, which the
 selection and the motor code call directly on checked arrays:
@@ -643,7 +645,8 @@ def input_torque(size: int, ratio: int, output_torque, input_speed, ambient_temp
     low_speed : {"raise", "conservative"}, optional
         "conservative": input speeds (>= 0) below the curves' lowest speed are evaluated at that
         speed, conservative because efficiency falls and no-load torque rises with speed
-        (``data/DERIVATIONS.md``, physical constraints); above the highest speed it raises always.
+        (``data/DERIVATIONS.md#physical-constraints-of-the-curves``); above the highest speed it
+        raises always.
     data_dir : path, optional
         User curve data.
 
