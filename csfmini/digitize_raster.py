@@ -578,6 +578,8 @@ def _walk(scene: _Scene, start: list, direction: int, width_v: float, max_gap: i
         allow = max(2.0, 0.5 * wv) + 0.03 * gap + 0.002 * gap ** 2
         if not (0 <= pred < scene.H):
             break
+        if gap and not scene.inside_frame(c, pred):
+            break  # past the frame: tick marks and labels, not the curve
         m, why = _measure(scene, c, pred, wv, allow)
         if why == "edge":  # followed by one edge only, past something touching the curve
             if uncertain == 0:

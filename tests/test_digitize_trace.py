@@ -211,3 +211,15 @@ def test_bad_images_and_tolerances_are_refused():
     bad[0, 0, 0] = np.nan
     with pytest.raises(DigitizeError, match=r"finite RGB in \[0, 1\]"):
         trace_curve(bad, cal, (100, 100), color="black")
+
+
+def test_regression_a_dashed_curve_stops_at_the_frame():
+    """Found by a sweep: a dashed curve whose last dash ends short of the frame was continued past
+    it onto the tick mark beside the frame (0.38 % of span off, outside the plot). The trace now
+    stops at the frame."""
+    fig = synthetic_figure(style="catalog", size=(2400, 1800), rotation=-1.0, dashed=(0, 2))
+    cal = calibration(fig)
+    f = fig["functions"][0]
+    pts = trace_curve(fig["image"], cal, click(fig, cal, f, 12.5))
+    assert fig["xlim"][0] - 0.05 <= pts[:, 0].min() and pts[:, 0].max() <= fig["xlim"][1] + 0.05
+    assert np.abs(errors(fig, pts, f)).max() <= 2e-3
