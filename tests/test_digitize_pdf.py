@@ -259,3 +259,16 @@ def test_default_matplotlib_pdfs_frames_of_lines_and_labels_near_the_frame(tmp_p
     upper, lower = (rec.values(n) for n in rec.datasets)
     assert np.abs(upper[:, 1] - (1 + np.clip(upper[:, 0], 0, None) ** 1.5)).max() < 1e-3
     assert np.abs(lower[:, 1] - (5 + lower[:, 0])).max() < 1e-3
+
+
+def test_a_chart_chosen_by_its_bbox(page):
+    path, truth = page
+    frame = pdf_figures(path, 1)[1]["frame"]
+    by_box = Digitization.from_pdf(path, 1, bbox=frame)
+    by_index = Digitization.from_pdf(path, 1, 1)
+    assert list(by_box.datasets) == list(by_index.datasets)
+    np.testing.assert_allclose(by_box.values("500 r/min"), by_index.values("500 r/min"))
+    with pytest.raises(DigitizeError, match=r"bbox must be \(x0, top, x1, bottom\) in pt with x1 > x0"):
+        Digitization.from_pdf(path, 1, bbox=(10, 10, 5, 5))
+    with pytest.raises(NoChartError, match=r"no curve paths inside bbox"):
+        Digitization.from_pdf(path, 1, bbox=(0, 0, 20, 20))
