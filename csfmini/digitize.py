@@ -1,14 +1,28 @@
-"""Digitize a catalog figure: calibrate its axes, trace a curve by its colour, keep the record.
+"""Digitize a catalog figure: calibrate its axes, trace its curves, keep the record.
 
 Pixel coordinates are (x, y) = (column, row), origin at the top-left corner of the image, as in
 image viewers and WebPlotDigitizer. A :class:`Calibration` maps pixels to data by least squares
 in the scaled space (log10 on a log axis): affine from three or more reference points, so a
 rotated or skewed scan still calibrates, or projective from four or more for a photographed
-page. :func:`trace_color` finds the pixels of one colour, separates several curves of that
-colour (connected components, chained along x across gaps; or a mask or box), and returns the
-sub-pixel centre line in data units. A :class:`Digitization` records image, calibration,
-settings and datasets as JSON, imports WebPlotDigitizer 4 projects and exports the curve CSV
-format of ``data/curves``.
+page. Three ways to get the curves:
+
+- **one click per curve** (:func:`trace_curve`, :func:`trace_curves`, in
+  :mod:`csfmini.digitize_raster`): follows the curve through a seed past grid lines, labels,
+  crossings and dashes, black on a black grid as catalogs draw them; its building blocks
+  (:func:`grid_lines`, :func:`remove_grid`, :func:`remove_text`, :func:`line_width`) can be
+  called and looked at;
+- **by colour** (:func:`trace_color`): the pixels of one colour, separated into curves
+  (connected components chained along x, or a mask or box), sub-pixel centre line;
+- **straight from a vector PDF** (:meth:`Digitization.from_pdf`, :func:`pdf_figures`,
+  :func:`render_pdf_page`, in :mod:`csfmini.digitize_pdf`): exact path vertices, calibrated from
+  the tick labels.
+
+A :class:`Digitization` records image (or PDF), calibration, each dataset with its method and
+settings, as JSON (schema-checked on reading); imports WebPlotDigitizer 4 projects; and writes
+the curve CSV format of ``data/curves`` (:meth:`Digitization.to_csv`, checked before anything is
+written). ``csfmini digitize MAP.toml`` (:mod:`csfmini.digitize_map`) does it for every chart of
+a catalog PDF at once. Pillow, pdfplumber, pypdfium2 and matplotlib (the ``digitize`` extra)
+are imported inside the functions that need them.
 
 >>> cal = Calibration.from_points([(100, 900), (900, 900), (100, 100)], [(0, 50), (40, 50), (0, 90)])
 >>> cal.to_data([500, 500]).round(6).tolist()
