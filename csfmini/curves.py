@@ -27,6 +27,7 @@ csfmini.errors.OutOfRangeError: x must lie in [0, 20], got 25.0 (no extrapolatio
 
 from __future__ import annotations
 
+import contextlib
 import csv
 import functools
 import hashlib
@@ -48,7 +49,7 @@ from .catalog import data_dir as _package_data_dir
 from .errors import InvalidInputError, OutOfRangeError
 from .variants import RATIOS, SIZES
 
-__all__ = ["Curve", "CurveFamily", "FamilyStack", "Work", "BLOCK", "blocks", "CurveValue", "CurveDataError", "CurveFile", "CURVE_NAMES", "CURVE_COLUMNS",
+__all__ = ["Curve", "CurveFamily", "FamilyStack", "Work", "BLOCK", "blocks", "scratch", "CurveValue", "CurveDataError", "CurveFile", "CURVE_NAMES", "CURVE_COLUMNS",
            "CURVE_SCHEMA", "CURVE_LAYOUT", "curve_dir", "curve_data", "read_curve"]
 
 SCALES = ("linear", "log")
@@ -175,6 +176,35 @@ class Work:
         return b[:rows * m].reshape(rows, m)
 
 
+class _Pool(threading.local):
+    free: "Work | None" = None
+
+
+_POOL = _Pool()
+
+
+@contextlib.contextmanager
+def scratch():
+    """A :class:`Work` of :data:`BLOCK` points for one evaluation, reused by the next one on this
+    thread (its arrays stay allocated: no page faults on every call); a nested evaluation gets
+    its own.
+
+    Examples
+    --------
+    >>> with scratch() as w:
+    ...     w.n == BLOCK
+    True
+    """
+    w = _POOL.free
+    _POOL.free = None
+    if w is None:
+        w = Work(BLOCK)
+    try:
+        yield w
+    finally:
+        _POOL.free = w
+
+
 def blocks(n: int) -> list[slice]:
     """Slices of at most :data:`BLOCK` points covering range(n) (one empty slice for n = 0).
 
@@ -293,9 +323,9 @@ class _Locator:
         q = np.asarray(q, dtype=float)
         flat = np.ascontiguousarray(q).ravel()
         out = np.empty(flat.size, dtype=np.intp)
-        w = Work(min(flat.size, BLOCK))
-        for sl in blocks(flat.size):
-            out[sl] = self.into(flat[sl], w, "k")
+        with scratch() as w:
+            for sl in blocks(flat.size):
+                out[sl] = self.into(flat[sl], w, "k")
         return out.reshape(q.shape)
 
 
@@ -430,10 +460,10 @@ class Curve:
     def _eval_scaled(self, xs: np.ndarray) -> np.ndarray:
         """The polynomial in the scaled space at 1-D scaled points (unchecked kernel)."""
         out = np.empty(xs.size)
-        w = Work(min(xs.size, BLOCK))
-        for sl in blocks(xs.size):
-            seg, dx = self._locate_into(xs[sl], w)
-            self._poly_into(seg, dx, out[sl], w)
+        with scratch() as w:
+            for sl in blocks(xs.size):
+                seg, dx = self._locate_into(xs[sl], w)
+                self._poly_into(seg, dx, out[sl], w)
         return out
 
     def _extend(self, xs: np.ndarray, ys: np.ndarray) -> np.ndarray:
@@ -736,9 +766,9 @@ class FamilyStack:
 
     def _grid_call(self, group, p, x, outputs):
         outs = [np.empty(p.size) for _ in outputs]
-        w = Work(min(p.size, BLOCK))
-        for sl in blocks(p.size):
-            self.block_into(group if np.ndim(group) == 0 else group[sl], p[sl], x[sl], outputs, [o[sl] for o in outs], w)
+        with scratch() as w:
+            for sl in blocks(p.size):
+                self.block_into(group if np.ndim(group) == 0 else group[sl], p[sl], x[sl], outputs, [o[sl] for o in outs], w)
         return outs
 
     def block_into(self, group, p, x, outputs, outs, w: Work) -> None:

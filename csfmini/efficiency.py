@@ -38,7 +38,7 @@ import math
 import numpy as np
 
 from ._validate import as_array, broadcast, choice, in_range, result
-from .curves import BLOCK, Curve, CurveFamily, CurveValue, FamilyStack, Work, blocks, curve_dir, read_curve
+from .curves import Curve, CurveFamily, CurveValue, FamilyStack, Work, blocks, curve_dir, read_curve, scratch
 from .errors import CatalogError, OutOfRangeError
 from .variants import RATIOS, check_variant, variant_table
 
@@ -392,10 +392,10 @@ def _run(block, cs: CurveSet, v, arrays, outputs: int, **kw) -> list[np.ndarray]
     """Run a block function over 1-D arrays of one length; v an int or an int array of that length."""
     size = arrays[0].size
     outs = [np.empty(size) for _ in range(outputs)]
-    w = Work(min(size, BLOCK))
     many = np.ndim(v) > 0
-    for sl in blocks(size):
-        block(cs, v[sl] if many else v, *(a[sl] for a in arrays), w, *(o[sl] for o in outs), **kw)
+    with scratch() as w:
+        for sl in blocks(size):
+            block(cs, v[sl] if many else v, *(a[sl] for a in arrays), w, *(o[sl] for o in outs), **kw)
     return outs
 
 
@@ -409,9 +409,9 @@ def _compensation_kernel(cs: CurveSet, torque_ratio, uncertainty: bool = True):
     """(Ke, u or None) at α: the curve below α = 1, Ke = 1 and u = 0 from α = 1 on."""
     size = torque_ratio.size
     ke, u = np.empty(size), (np.empty(size) if uncertainty else None)
-    w = Work(min(size, BLOCK))
-    for sl in blocks(size):
-        _compensation_block(cs, torque_ratio[sl], w, ke[sl], None if u is None else u[sl])
+    with scratch() as w:
+        for sl in blocks(size):
+            _compensation_block(cs, torque_ratio[sl], w, ke[sl], None if u is None else u[sl])
     return ke, u
 
 
