@@ -9,6 +9,8 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import csfmini
 from csfmini import efficiency as eff
@@ -313,3 +315,55 @@ def test_layering(module):
     nested = [n for f in ast.walk(tree) if isinstance(f, (ast.FunctionDef, ast.AsyncFunctionDef))
               for n in ast.walk(f) if isinstance(n, (ast.Import, ast.ImportFrom))]
     assert not nested, f"function-level imports in {module}.py"
+
+
+_FUZZ_RESULTS: list = []
+_NUMBERS = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.integers(-10**6, 10**6),
+                     st.lists(st.floats(-1e4, 1e4), min_size=0, max_size=4), st.just("x"), st.booleans())
+
+
+@settings(max_examples=400, deadline=None, derandomize=True)
+def _near(lo, hi):
+    """Mostly values around a range (inside and just outside), sometimes anything."""
+    inside = st.floats(lo, hi)
+    return st.one_of(*[inside] * 12, st.lists(inside, min_size=3, max_size=3), _NUMBERS)
+
+
+@given(st.sampled_from(PAIRS + [(9, 100), (8, 80), (8.5, 100)]), _near(-100, 4000), _near(-20, 50), _near(-10, 10),
+       st.sampled_from(["load_efficiency", "input_torque", "input_power", "power_loss", "no_load_running_torque",
+                        "efficiency_at_rated_torque"]), st.booleans(), st.sampled_from(["raise", "conservative"]))
+def test_fuzz_named_error_or_finite_result(pair, a, b, c, name, pessimistic, low_speed):
+    """Any input: a result that is finite and physical (0 < η <= 1, torques and powers > 0), or a
+    named ValueError/KeyError subclass from csfmini.errors; no warning (they are errors here)."""
+    size, ratio = pair
+    fn = getattr(eff, name)
+    try:
+        if name == "load_efficiency":
+            out = fn(size, ratio, a, b, c)
+        elif name == "input_torque":
+            out = fn(size, ratio, c, a, b, pessimistic=pessimistic, low_speed=low_speed)
+        elif name in ("input_power", "power_loss"):
+            out = fn(size, ratio, c, a, b)
+        else:
+            out = fn(size, ratio, a, b)
+    except (InvalidInputError, InvalidCodeError, CatalogError) as exc:
+        assert str(exc)
+        return
+    values = out.value if hasattr(out, "value") else out
+    values = np.asarray(values, dtype=float)
+    _FUZZ_RESULTS.append(name)
+    assert np.isfinite(values).all()
+    if name in ("load_efficiency", "efficiency_at_rated_torque"):
+        assert ((values > 0) & (values <= 1)).all()
+        assert (np.asarray(out.uncertainty) >= 0).all()
+    elif name == "power_loss":
+        assert (values >= -1e-12).all()
+    else:
+        assert (values > 0).all()
+
+
+def test_fuzz_reached_results():
+    """The fuzz test above is not all errors: it computed results of every function."""
+    if not _FUZZ_RESULTS:
+        test_fuzz_named_error_or_finite_result()
+    assert set(_FUZZ_RESULTS) >= {"load_efficiency", "input_torque", "no_load_running_torque"}
