@@ -102,6 +102,10 @@ def run(args: argparse.Namespace) -> int:
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
         print(f"csfmini digitize: error: {msg}", file=sys.stderr)
         return 2
+    except Exception as exc:  # noqa: BLE001 - a library's surprise is reported, not dumped as a traceback
+        print(f"csfmini digitize: error: {type(exc).__name__}: {exc} (reading {args.mapping}); please report this",
+              file=sys.stderr)
+        return 2
     print(_table(rows))
     print(f"wrote {len(rows)} chart(s) into {args.out}; use them with CSFMINI_DATA={args.out}")
     return 0
@@ -190,6 +194,11 @@ def _check_chart(k: int, c: dict, base: Path, pdf) -> dict:
         fig = c.get("figure", 0)
         if isinstance(fig, bool) or not isinstance(fig, int) or fig < 0:
             raise _err(where, f"figure must be a chart index (an integer from 0), got {fig!r}")
+        if "bbox" in c:
+            b = c["bbox"]
+            if not (isinstance(b, list) and len(b) == 4 and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in b)
+                    and b[2] > b[0] and b[3] > b[1]):
+                raise _err(where, f"bbox must be [x0, top, x1, bottom] in pt (origin top-left) with x1 > x0 and bottom > top, got {b!r}")
     params = c.get("parameters", {})
     if not isinstance(params, dict):
         raise _err(where, f"parameters must be a table of columns, e.g. {{ size = 8 }}, got {params!r}")

@@ -119,6 +119,10 @@ GOOD = '[[chart]]\ncurve = "efficiency"\nparameters = { size = 8, ratio = 100 }\
     ("[[chart]]\ncurve = efficiency\n", "not valid TOML"),
     ("", "needs at least one [[chart]] table"),
     (GOOD.replace('curve = "efficiency"', 'curve = "efficiency"\nimage = "nothere.png"'), "image '"),
+    (GOOD.replace("[[chart]]\n", "[[chart]]\nbbox = \"all\"\n"), "chart 1: bbox must be [x0, top, x1, bottom] in pt"),
+    (GOOD.replace("[[chart]]\n", "[[chart]]\nfigure = 0\nbbox = [0, 0, 1, 1]\n"), "chart 1: give figure or bbox, not both"),
+    (GOOD.replace("size = 8", "size = \"8\""), "chart 1: dataset '500 r/min': size must be a finite number, got '8'"),
+    (GOOD.replace("[[chart]]\n", "[[chart]]\nseeds = [[1, 2]]\n"), "chart 1: seeds on a PDF page need a calibration table"),
 ])
 def test_bad_mapping_entries_are_named_with_the_valid_choices(tmp_path, capsys, text, message):
     mapping = _mapping(tmp_path, text)
