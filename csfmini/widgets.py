@@ -10,6 +10,7 @@ controls and check what the user would see without a browser.
 
 from __future__ import annotations
 
+import dataclasses
 import html
 import re
 
@@ -21,12 +22,13 @@ from . import bearing, units
 from .bearing import LOAD_FACTOR_RANGE
 from .catalog import source
 from ._display import show as _show
+from ._validate import choice
 from .digitizer_widget import DigitizerWidget
 from .duty import DutyCycle
 from .errors import OutOfRangeError
 from .gear import MODELS, RATIOS, SIZES, Gear, gear, gears
 from .options import SelectionOptions
-from .selection import select
+from .selection import RANKINGS, select
 from .stiffness import torsion_angle
 from .strainwave import StrainWaveDrawing, strain_wave_geometry
 
@@ -298,7 +300,16 @@ class SelectionExplorer:
 
     The table holds each phase's output torque, output speed and duration; the sliders scale all
     torques and speeds at once, so a design review can ask "what if the load is 20 % heavier?".
-    The chart shows the margin of every applicable check of the best candidate.
+    The service factor (>= 1) is the minimum-margin policy of :class:`~csfmini.SelectionOptions`:
+    the selection scales torques and speeds by it before the checks, so a variant exactly at a
+    limit no longer passes. The ranking is by size (the catalog's smallest variant that passes)
+    or by governing check (margins compared only within one check: margins of different checks
+    are not comparable). The chart shows the margin of every applicable check of the first
+    candidate; the verdict names the checks at which it sits at its limit (a margin below
+    0.05 %, printed 0.0 %).
+
+    Margin (see :mod:`csfmini.checks`): limit/value − 1 for an upper limit, value/limit − 1 for
+    a lower one; the check holds when it is >= 0.
 
     Parameters
     ----------
@@ -306,14 +317,36 @@ class SelectionExplorer:
         The duty cycle to start from.
     options : SelectionOptions, optional
         The assumptions (default ``SelectionOptions()``); the controls edit its required life,
-        motor speed and models, the rest is kept.
+        motor speed, service factor and models, the rest is kept.
+    rank_by : {"size", "governing"}, optional
+        The initial ranking (see :func:`csfmini.select`).
     chart : bool, optional
         Draw the margin chart.
     **overrides
         Fields of :class:`~csfmini.SelectionOptions`.
+
+    Examples
+    --------
+    A 9 N·m acceleration and an emergency stop: CSF-11-100 passes exactly at two limits (1000 of
+    1000 allowed stops, 6000 of 6000 r/min); a service factor of 1.1 leaves it no reserve there:
+
+    >>> from csfmini import Momentary
+    >>> duty = DutyCycle([9.0, 1.0, -3.0, 0.0], [30, 60, 30, 0], [0.1, 0.4, 0.1, 0.4],
+    ...                  momentary=Momentary(torque=8.0, speed=60, duration=0.05, occurrences=1000))
+    >>> w = SelectionExplorer(duty, max_motor_speed=6000, chart=False)
+    >>> w.best, w.at_limit
+    ('CSF-11-100-1U', ['momentary_count', 'motor_speed'])
+    >>> w.service_factor.value = 1.1
+    >>> w.best, w.at_limit
+    ('CSF-14-50-1U', [])
     """
 
-    def __init__(self, duty: DutyCycle, options: SelectionOptions | None = None, *, chart: bool = True, **overrides):
+    #: a margin below this [fraction] is "at the limit": it prints as 0.0 %
+    AT_LIMIT = 0.0005
+
+    def __init__(self, duty: DutyCycle, options: SelectionOptions | None = None, *, rank_by: str = "size",
+                 chart: bool = True, **overrides):
+        choice("rank_by", rank_by, RANKINGS)
         self.base = duty
         self.chart = chart
         self.options = SelectionOptions.build(options, **overrides)
@@ -326,6 +359,10 @@ class SelectionExplorer:
         self.speed_scale = widgets.FloatSlider(value=1.0, min=0.2, max=3.0, step=0.05, description="speed ×")
         self.life = widgets.FloatText(value=o.required_life, description="life [h]")
         self.motor = widgets.FloatText(value=o.max_motor_speed or 0.0, description="motor r/min", tooltip="0: no motor limit")
+        self.service_factor = widgets.FloatText(value=o.service_factor, step=0.05, description="service ×",
+                                                tooltip="minimum-margin policy: torques and speeds × this factor (>= 1) before the checks")
+        self.rank_by = widgets.Dropdown(options=[("by size", "size"), ("by governing check", "governing")], value=rank_by,
+                                        description="rank")
         self.models = widgets.SelectMultiple(options=list(MODELS), value=list(o.models or MODELS), description="models")
         self.output = widgets.Output()
         self.chart_output = widgets.Output()
@@ -334,37 +371,54 @@ class SelectionExplorer:
         self.chart_margins: pd.Series | None = None
         self.error: str | None = None
         for w in (*self.phase_torque, *self.phase_speed, *self.phase_duration, self.torque_scale, self.speed_scale,
-                  self.life, self.motor, self.models):
+                  self.life, self.motor, self.service_factor, self.rank_by, self.models):
             w.observe(lambda change: self.update(), names="value")
         self.update()
 
     @property
     def duty(self) -> DutyCycle:
-        """The phase table scaled by the sliders (bearing loads and the momentary event from the base duty)."""
+        """The phase table scaled by the sliders (bearing loads, arms, oscillation and the momentary
+        event from the base duty; the momentary torque and speed, and a motion's phase
+        accelerations, follow the sliders)."""
         b, kT, kn = self.base, self.torque_scale.value, self.speed_scale.value
         m = b.momentary
-        momentary = None if m is None else (m.torque * kT, m.speed * kn, m.duration, m.occurrences)
+        momentary = None if m is None else dataclasses.replace(m, torque=m.torque * kT, speed=m.speed * kn)
         return DutyCycle([w.value * kT for w in self.phase_torque], [w.value * kn for w in self.phase_speed],
                          [w.value for w in self.phase_duration], names=b.names, radial_load=b.radial_load,
                          axial_load=b.axial_load, radial_arm=b.radial_arm, axial_arm=b.axial_arm, momentary=momentary,
-                         oscillation=None if b.oscillation is None else (b.oscillation.oscillations_per_minute, b.oscillation.half_angle))
+                         oscillation=None if b.oscillation is None else (b.oscillation.oscillations_per_minute, b.oscillation.half_angle),
+                         acceleration=None if b.acceleration is None else b.acceleration * kn)
+
+    @property
+    def current_options(self) -> SelectionOptions:
+        """The options the controls give (raises on bad input, naming it)."""
+        return self.options.replace(required_life=self.life.value, max_motor_speed=self.motor.value or None,
+                                    service_factor=self.service_factor.value, models=list(self.models.value) or None)
 
     def update(self) -> pd.DataFrame | None:
         """Re-run the selection; on bad input keep the last table and show the error."""
         try:
-            self.ranked = select(self.duty, self.options.replace(
-                required_life=self.life.value, max_motor_speed=self.motor.value or None,
-                models=list(self.models.value) or None))
+            self.ranked = select(self.duty, self.current_options, rank_by=self.rank_by.value)
             self.error = None
         except ValueError as exc:
             self.error = str(exc)
+        if self.ranked is not None and self.error is None:
+            self.chart_margins = self.margins(str(self.ranked.iloc[0]["code"]))
         best = self.best
         # user text (phase names in error messages) is escaped: it is shown as HTML
-        self.verdict.value = (f"<b>error:</b> {html.escape(self.error)}" if self.error else
-                              f"<b>best: {html.escape(best)}</b>" if best else "<b>no variant passes</b>")
+        if self.error:
+            verdict = f"<b>error:</b> {html.escape(self.error)}"
+        elif best is None:
+            verdict = "<b>no variant passes</b>"
+        else:
+            how = "ranked by size" if self.rank_by.value == "size" else "ranked by governing check"
+            verdict = f"<b>best: {html.escape(best)}</b> ({how}, service factor {self.service_factor.value:g})"
+            if self.at_limit:
+                verdict += (f"; <b>at its limit</b> (margin 0.0 %) in {', '.join(self.at_limit)}: "
+                            "raise the service factor for a reserve")
+        self.verdict.value = verdict
         if self.ranked is not None and self.error is None:
             _show(self.output, self.summary())
-            self.chart_margins = self.margins(str(self.ranked.iloc[0]["code"]))
             if self.chart:
                 _show(self.chart_output, self._margin_figure())
         return self.ranked
@@ -377,7 +431,8 @@ class SelectionExplorer:
         m = (100 * self.chart_margins.clip(upper=5.0)).sort_values()
         ax.barh(m.index, m.to_numpy(), color=["#b00020" if v < 0 else "#2e7d32" for v in m.to_numpy()])
         ax.axvline(0, color="black", linewidth=0.8)
-        ax.set(xlabel="margin [%] (capped at 500)", title=f"{self.ranked.iloc[0]['code']}: margin per check")
+        ax.set(xlabel="margin [%] (capped at 500; not comparable between checks)",
+               title=f"{self.ranked.iloc[0]['code']}: margin per check")
         ax.tick_params(labelsize=7)
         fig.tight_layout()
         return fig
@@ -388,6 +443,14 @@ class SelectionExplorer:
         if self.ranked is None or not self.ranked["passes"].any():
             return None
         return str(self.ranked.iloc[0]["code"])
+
+    @property
+    def at_limit(self) -> list[str]:
+        """The checks of the best candidate whose margin is below :attr:`AT_LIMIT` (printed 0.0 %)."""
+        if self.best is None:
+            return []
+        m = self.margins(self.best)
+        return [name for name, value in m.items() if value < self.AT_LIMIT]
 
     def summary(self, n: int = 10) -> pd.DataFrame:
         """The top ``n`` candidates with the governing check and rounded key values."""
@@ -407,7 +470,8 @@ class SelectionExplorer:
     def widget(self) -> widgets.Widget:
         table = widgets.VBox([widgets.HBox([t, n, d]) for t, n, d in zip(self.phase_torque, self.phase_speed, self.phase_duration)])
         return widgets.VBox([table, widgets.HBox([self.torque_scale, self.speed_scale]),
-                             widgets.HBox([self.life, self.motor, self.models]), self.verdict,
+                             widgets.HBox([self.life, self.motor, self.models]),
+                             widgets.HBox([self.service_factor, self.rank_by]), self.verdict,
                              widgets.HBox([self.output, self.chart_output])])
 
 

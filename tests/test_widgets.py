@@ -210,3 +210,53 @@ def test_footnoted_prints_each_qualifier_once():
     assert text.count("typical values [line 670]") == 1  # five stiffness rows, one note
     note = next(line for line in text.splitlines() if "typical values [line 670]" in line).split(" ")[0]
     assert sum(line.startswith("stiffness.") and line.endswith(note) for line in text.splitlines()) == 5
+
+
+def test_selection_explorer_service_factor_is_a_minimum_margin_policy():
+    """Acceleration 9 N·m (motor max 6000 r/min): CSF-11-100-1U passes exactly at two limits,
+    eq. 8: 1e4 / (2 · (60 · 100 / 60) · 0.05) = 1000 stops of 1000 expected, and 60 · 100 = 6000
+    of 6000 r/min: margins 0.0 %, which the verdict says. With a service factor of 1.1 the
+    checks see 66 r/min: 1e4 / (2 · 110 · 0.05) = 909 < 1000 stops (margin 909/1000 − 1 = −9.1 %)
+    and 6600 > 6000 r/min (6000/6600 − 1 = −9.1 %); CSF-14-50-1U is first."""
+    w = SelectionExplorer(pick_and_place(), max_motor_speed=6000, chart=False)
+    w.phase_torque[0].value = 9.0
+    assert w.best == "CSF-11-100-1U" and w.at_limit == ["momentary_count", "motor_speed"]
+    assert "at its limit" in w.verdict.value and "momentary_count, motor_speed" in w.verdict.value
+    w.service_factor.value = 1.1
+    assert w.best == "CSF-14-50-1U" and w.at_limit == [] and "service factor 1.1" in w.verdict.value
+    row = w.ranked.set_index("code").loc["CSF-11-100-1U"]
+    assert not row["passes"]
+    assert row["momentary_count_margin"] == pytest.approx(1e4 / (2 * 110 * 0.05) / 1000 - 1)
+    assert row["motor_speed_margin"] == pytest.approx(6000 / 6600 - 1)
+    w.service_factor.value = 0.9  # below 1: refused, named, the last table kept
+    assert "service_factor must be >= 1" in html.unescape(w.verdict.value) and w.best == "CSF-14-50-1U"
+
+
+def test_selection_explorer_ranks_by_size_or_by_governing_check():
+    duty = pick_and_place()
+    w = SelectionExplorer(duty, max_motor_speed=6000, chart=False)
+    assert "ranked by size" in w.verdict.value
+    w.rank_by.value = "governing"
+    expected = csfmini.select(duty, max_motor_speed=6000, rank_by="governing")
+    assert w.ranked["code"].tolist() == expected["code"].tolist()
+    assert "ranked by governing check" in w.verdict.value
+    # within each governing check of the passing rows the margins fall: compared only within one check
+    passing = w.ranked[w.ranked["passes"]]
+    for _, group in passing.groupby("governing_check", sort=False):
+        assert group["min_margin"].is_monotonic_decreasing
+    with pytest.raises(csfmini.errors.InvalidInputError, match="rank_by"):
+        SelectionExplorer(duty, rank_by="margin", chart=False)
+
+
+def test_selection_explorer_keeps_the_momentary_loads_and_scales_the_motion():
+    """The sliders scale the momentary torque and speed but keep its count and bearing loads; a
+    motion's phase accelerations follow the speed slider (same durations, speeds × k)."""
+    duty = csfmini.DutyCycle([4.0, 1.0, -3.0, 0.0], [30.0, 60.0, 30.0, 0.0], [0.1, 0.4, 0.1, 0.4],
+                             momentary=csfmini.Momentary(torque=8.0, speed=60, duration=0.05, occurrences=1000,
+                                                         radial_load=40.0, axial_load=10.0),
+                             radial_arm=0.02, axial_arm=0.0, acceleration=[62.83, 0.0, -62.83, 0.0])
+    w = SelectionExplorer(duty, chart=False)
+    w.torque_scale.value, w.speed_scale.value = 1.5, 0.5
+    m = w.duty.momentary
+    assert (m.torque, m.speed, m.duration, m.occurrences, m.radial_load, m.axial_load) == (12.0, 30.0, 0.05, 1000.0, 40.0, 10.0)
+    assert w.duty.acceleration.tolist() == pytest.approx([31.415, 0.0, -31.415, 0.0])
