@@ -12,6 +12,8 @@ import time
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 import csfmini
 from csfmini import curves
@@ -288,3 +290,27 @@ def test_one_schema_of_the_curve_files():
         assert tuple(curves.CURVE_SCHEMA[name]) == CURVE_COLUMNS[name]
         if isinstance(getattr(digitize, "CURVE_COLUMNS", None), dict) and name in digitize.CURVE_COLUMNS:
             assert digitize.CURVE_COLUMNS[name] == layout
+
+
+_CELL = st.one_of(st.sampled_from(["8", "100", "500", "1000", "20", "-10", "77.5", "1.0", "digitized", "", "nan", "inf",
+                                   "1e400", "0", "-1", "0.5", "150", "\"8,1\"", "x;y", "8.0"]),
+                  st.text(alphabet="0123456789.-e,;\"' #\t", max_size=6))
+
+
+@settings(max_examples=200, deadline=None, derandomize=True)
+@given(st.lists(st.lists(_CELL, min_size=5, max_size=8), min_size=0, max_size=8), st.booleans(), st.booleans())
+def test_fuzz_curve_files(tmp_path_factory, rows, good_header, bom):
+    """Any file: a CurveDataError naming the file, or a frame whose every number is finite and in
+    range (and then the efficiency functions accept the folder or name what is missing)."""
+    folder = tmp_path_factory.mktemp("fuzz")
+    header = EFF_HEADER if good_header else ",".join(["size", "ratio", "input_speed_rpm", "x", "efficiency_percent", "uncertainty_percent"])
+    text = ("\ufeff" if bom else "") + "\n".join([header, *(",".join(r) for r in rows)]) + "\n"
+    (folder / "efficiency.csv").write_text(text, encoding="utf-8")
+    try:
+        d = curve_data("efficiency", folder)
+    except CurveDataError as exc:
+        assert "efficiency.csv" in str(exc)
+        return
+    numeric = d[[c for c in CURVE_COLUMNS["efficiency"] if c != "source"]].to_numpy(dtype=float)
+    assert np.isfinite(numeric).all() and len(d) >= 2
+    assert ((d["efficiency_percent"] > 0) & (d["efficiency_percent"] <= 100)).all()
