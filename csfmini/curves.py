@@ -31,7 +31,6 @@ import contextlib
 import csv
 import functools
 import hashlib
-import io
 import json
 import math
 import os

@@ -40,7 +40,7 @@ import numpy as np
 from ._validate import as_array, broadcast, choice, in_range, result
 from .curves import Curve, CurveFamily, CurveValue, FamilyStack, Work, blocks, curve_dir, read_curve, scratch
 from .errors import CatalogError, OutOfRangeError
-from .variants import RATIOS, check_variant, variant_table
+from .variants import check_variant, variant_table
 
 __all__ = ["torque_ratio", "compensated_efficiency", "efficiency_at_rated_torque", "compensation_coefficient",
            "no_load_running_torque", "load_efficiency", "input_torque", "input_power", "power_loss",
