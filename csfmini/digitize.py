@@ -983,7 +983,7 @@ class Digitization:
         entry.update(x=x, y=y, parameter=", ".join(k for k in frame.columns if k not in (x, y, "source")
                                                     and k not in (uncertainty or {})))
         if uncertainty:
-            entry["uncertainty"] = {k: ("per point" if callable(u) else u) for k, u in uncertainty.items()}
+            entry["uncertainty"] = "; ".join(f"{k}: {'per point' if callable(u) else u}" for k, u in uncertainty.items())
         return write_curve_file(folder, curve, frame, entry, columns=columns, overwrite=overwrite, digits=digits,
                                 note=f"digitized from {self.image or 'a figure'} (sha256 {self.sha256[:16] or 'none'}...)")
 
