@@ -43,6 +43,7 @@ import pandas as pd
 from scipy import ndimage
 
 from ._validate import as_array, choice
+from .curves import CURVE_LAYOUT
 from .errors import InvalidInputError
 
 __all__ = [
@@ -660,16 +661,10 @@ def _check_dataset(name, ds) -> dict:
     return {"pixels": px.tolist(), "values": vals.tolist(), "settings": settings}
 
 
-#: The columns of each curve file of ``data/curves``: x, y, uncertainty, and the parameters
-#: that identify a curve (the same as the shipped files' headers).
-CURVE_COLUMNS = {
-    "efficiency": dict(x="ambient_temperature_C", y="efficiency_percent", uncertainty="uncertainty_percent",
-                       parameters=("size", "ratio", "input_speed_rpm")),
-    "no_load_running_torque": dict(x="ambient_temperature_C", y="no_load_running_torque_Ncm", uncertainty="uncertainty_Ncm",
-                                   parameters=("size", "input_speed_rpm")),
-    "efficiency_compensation": dict(x="torque_ratio", y="compensation_coefficient", uncertainty="uncertainty", parameters=()),
-    "input_shaft_load_1U": dict(x="axial_load_N", y="radial_load_N", uncertainty="uncertainty_N", parameters=("size",)),
-}
+#: The columns of each curve file of ``data/curves``: x, y, uncertainty, and the parameters that
+#: identify a curve; the loader's own schema (:data:`csfmini.curves.CURVE_LAYOUT`), so what is
+#: written is what is read.
+CURVE_COLUMNS = CURVE_LAYOUT
 
 
 def curve_file_columns(curve: str) -> list[str]:

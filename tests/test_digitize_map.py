@@ -105,7 +105,7 @@ GOOD = '[[chart]]\ncurve = "efficiency"\nparameters = { size = 8, ratio = 100 }\
 
 @pytest.mark.parametrize("text, message", [
     (GOOD.replace('"efficiency"', '"eficiency"'),
-     "chart 1: curve 'eficiency' is not a curve file; valid: 'efficiency', 'no_load_running_torque', 'efficiency_compensation', 'input_shaft_load_1U'"),
+     "chart 1: curve 'eficiency' is not a curve file; valid: 'efficiency', 'efficiency_compensation', 'no_load_running_torque', 'input_shaft_load_1U'"),
     (GOOD.replace("[[chart]]\n", "[[chart]]\npage = 4\n"), "chart 1: page must be a page number 1..1 of 'page.pdf', got 4"),
     (GOOD.replace('"500 r/min"', '"700 r/min"'),
      "chart 1: dataset label '700 r/min' matches no curve; curves found: '500 r/min', '1000 r/min', '2000 r/min', '3500 r/min'"),
