@@ -357,6 +357,9 @@ def _input_torque_block(cs: CurveSet, v, T, n, temp, w: Work, out, pessimistic: 
         _load_efficiency_block(cs, v, n, temp, T, w, eta, u)
         if pessimistic:
             eta -= u
+            if eta.size and eta.min() <= 0:
+                raise OutOfRangeError("the efficiency minus its uncertainty is <= 0 at some point: the curve data's "
+                                      "uncertainty is too large for a pessimistic input torque")
         eta *= _per_variant(cs.ratio, v, w, "it:ratio", m)
         np.divide(T, eta, out=out)
         return
@@ -672,11 +675,7 @@ def input_torque(size: int, ratio: int, output_torque, input_speed, ambient_temp
         _check_ke(cs, T if every else T[loaded], v)
     if not every:
         n = _check_curves(cs.no_load_family(v), n, temp, low_speed)
-    out = _input_torque_kernel(cs, v, T, n, temp, pessimistic)
-    if pessimistic and ((out <= 0) | ~np.isfinite(out)).any():
-        raise OutOfRangeError("the efficiency minus its uncertainty is <= 0 at some point: the curve data's "
-                              "uncertainty is too large for a pessimistic input torque")
-    return _shaped(out, shape)
+    return _shaped(_input_torque_kernel(cs, v, T, n, temp, pessimistic), shape)
 
 
 def _power_inputs(size, ratio, output_torque, input_speed, ambient_temperature, data_dir):

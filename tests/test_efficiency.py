@@ -363,3 +363,13 @@ def test_fuzz_named_error_or_finite_result(pair, a, b, c, name, pessimistic, low
     else:
         assert (values > 0).all()
 
+
+
+def test_pessimistic_refuses_a_band_that_reaches_zero(tmp_path):
+    """A user's curve whose uncertainty reaches the efficiency: no pessimistic input torque."""
+    rows = ["size,ratio,input_speed_rpm,ambient_temperature_C,efficiency_percent,uncertainty_percent"]
+    rows += [f"8,100,{s},{t},40,45" for s in (500, 3500) for t in (-10, 40)]
+    (tmp_path / "efficiency.csv").write_text("\n".join(rows) + "\n")
+    assert eff.input_torque(8, 100, 2.4, 1000.0, 20.0, data_dir=tmp_path) == pytest.approx(2.4 / (100 * 0.40))
+    with pytest.raises(OutOfRangeError, match="the efficiency minus its uncertainty is <= 0"):
+        eff.input_torque(8, 100, 2.4, 1000.0, 20.0, pessimistic=True, data_dir=tmp_path)
