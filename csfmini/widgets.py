@@ -458,7 +458,7 @@ class SelectionExplorer:
         return pd.DataFrame({
             "code": r["code"], "passes": r["passes"], "failed": r["failed_checks"], "governing": r["governing_check"],
             "min margin [%]": (100 * r["min_margin"]).round(1),
-            "Tav [N·m]": r["average_torque_value"].round(3), "life [h]": r["wave_generator_life_value"].round(0),
+            "Tav [N·m]": r["average_torque_value"].round(3), "life [h]": r["wave_generator_life_value"].round(0).astype("Int64"),  # whole hours
         }).reset_index(drop=True)
 
     def margins(self, code: str) -> pd.Series:
