@@ -50,6 +50,12 @@ from pathlib import Path
 
 import numpy as np
 
+from .digitize import (
+    CURVE_COLUMNS, Calibration, Digitization, DigitizeError, MappingError, _sha256, load_image, render_pdf_page,
+    trace_curves, write_curve_file,
+)
+from .errors import CatalogError
+
 __all__ = ["add_arguments", "run", "digitize_map", "CHART_KEYS", "MAP_KEYS"]
 
 #: Keys a mapping file may have at its top level.
@@ -93,8 +99,6 @@ def run(args: argparse.Namespace) -> int:
     >>> run(argparse.Namespace(mapping="missing.toml", out="x", force=False))
     2
     """
-    from .digitize import DigitizeError
-    from .errors import CatalogError
 
     try:
         rows = digitize_map(args.mapping, args.out, force=bool(args.force))
@@ -121,7 +125,6 @@ def _table(rows: list[dict]) -> str:
 
 
 def _err(where: str, text: str):
-    from .digitize import MappingError
     return MappingError(f"{where}: {text}")
 
 
@@ -147,7 +150,6 @@ def _load(mapping) -> tuple[dict, Path]:
 
 
 def _calibration(where: str, d):
-    from .digitize import Calibration, DigitizeError
 
     if not isinstance(d, dict):
         raise _err(where, "calibration must be a table with pixels, values, xscale, yscale")
@@ -165,7 +167,6 @@ def _calibration(where: str, d):
 
 def _check_chart(k: int, c: dict, base: Path, pdf) -> dict:
     """One [[chart]] entry, checked; returns it with resolved paths."""
-    from .digitize import CURVE_COLUMNS
 
     where = f"chart {k + 1}"
     bad = sorted(set(c) - set(CHART_KEYS))
@@ -264,7 +265,6 @@ def _overlay(image: np.ndarray, rec, path: Path, frame_px=None) -> None:
 
 def _chart_record(c: dict, pdf: Path | None, dpi: float):
     """(record, image, frame in pixels) of one checked chart entry."""
-    from .digitize import Digitization, DigitizeError, load_image, render_pdf_page, trace_curves
 
     where = c["where"]
     try:
@@ -352,7 +352,6 @@ def digitize_map(mapping, out, *, force: bool = False) -> list[dict]:
     """
     import pandas as pd
 
-    from .digitize import CURVE_COLUMNS, DigitizeError, _sha256, write_curve_file
 
     data, base = _load(mapping)
     name = Path(mapping).name

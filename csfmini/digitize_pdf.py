@@ -42,15 +42,16 @@ from pathlib import Path
 
 import numpy as np
 
+from ._validate import choice
+from .digitize_base import (
+    MAX_IMAGE_PIXELS, SYNTHETIC_SPEEDS, Calibration, CalibrationError, DigitizeError, NoChartError, PdfError, _sha256,
+    synthetic_functions,
+)
+
 __all__ = ["pdf_figures", "render_pdf_page", "parse_tick_label", "synthetic_pdf"]
 
 #: Points sampled on each cubic Bézier segment of a path.
 BEZIER_SAMPLES = 16
-
-
-def _errors():
-    from .digitize import CalibrationError, NoChartError, PdfError
-    return PdfError, NoChartError, CalibrationError
 
 
 _SUPERSCRIPTS = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
@@ -85,7 +86,6 @@ def parse_tick_label(text: str):
 
 def _open(path):
     """pdfplumber's PDF, or a PdfError saying why not."""
-    PdfError, _, _ = _errors()
     p = Path(path)
     if not p.is_file():
         raise PdfError(f"PDF {str(p)!r} does not exist")
@@ -109,7 +109,6 @@ def _open(path):
 
 
 def _page(pdf, page: int, path):
-    PdfError, _, _ = _errors()
     n = len(pdf.pages)
     if isinstance(page, bool) or not isinstance(page, (int, np.integer)) or not 1 <= int(page) <= n:
         raise PdfError(f"page must be a page number 1..{n} of {Path(path).name!r}, got {page!r}")
@@ -496,8 +495,6 @@ def render_pdf_page(path, page: int = 1, dpi: float = 200.0) -> np.ndarray:
     >>> render_pdf_page(pdf, 1, dpi=72).shape
     (288, 432, 3)
     """
-    PdfError, _, _ = _errors()
-    from .digitize import DigitizeError, MAX_IMAGE_PIXELS
 
     if not (isinstance(dpi, (int, float, np.integer, np.floating)) and 20 <= float(dpi) <= 1200):
         raise DigitizeError(f"dpi must lie in [20, 1200] dots per inch, got {dpi!r}")
@@ -529,9 +526,7 @@ def render_pdf_page(path, page: int = 1, dpi: float = 200.0) -> np.ndarray:
 
 # -- the record ------------------------------------------------------------------------------------------
 def _calibration_from_axes(chart: dict, dpi: float, where: str):
-    from .digitize import Calibration
 
-    _, NoChartError, _ = _errors()
     s = dpi / 72.0
     for name in ("x_axis", "y_axis"):
         ax = chart[name]
@@ -583,9 +578,7 @@ def _names(chart: dict) -> list[str | None]:
 def digitization_from_pdf(cls, path, page: int = 1, figure: int = 0, *, dpi: float = 200.0, calibration=None, bbox=None):
     """Build a :class:`~csfmini.digitize.Digitization` from one chart of a PDF page (see
     :meth:`~csfmini.digitize.Digitization.from_pdf`)."""
-    from .digitize import Calibration, DigitizeError, _sha256
 
-    PdfError, NoChartError, _ = _errors()
     if not (isinstance(dpi, (int, float, np.integer, np.floating)) and 20 <= float(dpi) <= 1200):
         raise DigitizeError(f"dpi must lie in [20, 1200] dots per inch, got {dpi!r}")
     dpi = float(dpi)
@@ -663,8 +656,6 @@ def synthetic_pdf(path, *, kind: str = "efficiency", charts: tuple = None, size:
     import matplotlib
     from matplotlib.figure import Figure
 
-    from ._validate import choice
-    from .digitize import SYNTHETIC_SPEEDS, synthetic_functions
 
     kinds = tuple(charts) if charts else (kind,)
     for k in kinds:

@@ -51,6 +51,7 @@ import numpy as np
 from scipy import ndimage
 
 from ._validate import as_array
+from .digitize_base import ColorNotFoundError, DigitizeError, parse_color
 
 __all__ = ["TraceWarning", "coverage", "grid_lines", "remove_grid", "remove_text", "line_width",
            "trace_curve", "trace_curves"]
@@ -61,7 +62,6 @@ class TraceWarning(UserWarning):
 
 
 def _errors():
-    from .digitize import ColorNotFoundError, DigitizeError
     return DigitizeError, ColorNotFoundError
 
 
@@ -130,7 +130,6 @@ def coverage(image, color, tolerance: float = 0.2, background=None) -> np.ndarra
 
 def _coverage(img: np.ndarray, color, tolerance: float, background=None) -> np.ndarray:
     """:func:`coverage` of an image already checked by ``_rgb``."""
-    from .digitize import parse_color
 
     DigitizeError, ColorNotFoundError = _errors()
     if not (0 < tolerance <= 1):
@@ -376,7 +375,6 @@ class _Scene:
     """What every trace on one image and colour shares: ink, grid, text."""
 
     def __init__(self, image, calibration, color, tolerance, min_fraction, max_text):
-        from .digitize import parse_color
 
         self.image = _rgb(image)
         self.H, self.W = self.image.shape[:2]

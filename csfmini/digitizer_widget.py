@@ -11,6 +11,12 @@ import html
 import ipywidgets as widgets
 import numpy as np
 
+from .curves import Curve
+from .digitize import (
+    Calibration, CalibrationError, Digitization, DigitizeError, TraceWarning, _scaled, load_image, trace_color,
+    trace_curve,
+)
+
 __all__ = ["DigitizerWidget"]
 
 #: Residuals above this share of the axis span make the widget look for a mis-clicked reference
@@ -41,7 +47,6 @@ class DigitizerWidget:
     def __init__(self, image_path, xscale: str = "linear", yscale: str = "linear"):
         from matplotlib.figure import Figure
 
-        from .digitize import load_image
 
         self.image_path = image_path
         self.image = load_image(image_path)
@@ -160,7 +165,6 @@ class DigitizerWidget:
 
     def remove_reference(self, index: int) -> None:
         """Remove reference point ``index`` (from 0, in the order added)."""
-        from .digitize import DigitizeError
 
         if not 0 <= int(index) < len(self.references):
             raise DigitizeError(f"index must lie in 0..{len(self.references) - 1} (the reference points), got {index!r}")
@@ -184,7 +188,6 @@ class DigitizerWidget:
 
     def calibrate(self):
         """Least-squares calibration from the reference points; flags a likely mis-click."""
-        from .digitize import Calibration
 
         ref = np.asarray(self.references, dtype=float).reshape(-1, 4)
         self.calibration = Calibration.from_points(ref[:, :2], ref[:, 2:], self.xscale, self.yscale)
@@ -206,7 +209,6 @@ class DigitizerWidget:
         """
         import pandas as pd
 
-        from .digitize import Calibration, _scaled
 
         ref = np.asarray(self.references, dtype=float).reshape(-1, 4)
         cols = ["px", "py", "x", "y", "residual_x_percent", "residual_y_percent", "miss_percent", "flagged"]
@@ -264,7 +266,6 @@ class DigitizerWidget:
 
     def _need_calibration(self):
         if self.calibration is None:
-            from .digitize import CalibrationError
 
             raise CalibrationError("calibrate first: click (or add_reference) at least 3 points of known value")
         return self.calibration
@@ -282,7 +283,6 @@ class DigitizerWidget:
 
     def remove_point(self, index: int) -> None:
         """Remove clicked point ``index`` (from 0)."""
-        from .digitize import DigitizeError
 
         if not 0 <= int(index) < len(self.points):
             raise DigitizeError(f"index must lie in 0..{len(self.points) - 1} (the clicked points), got {index!r}")
@@ -301,7 +301,6 @@ class DigitizerWidget:
 
     def trace(self, color: str | None = None, name: str | None = None, **kwargs) -> np.ndarray:
         """Trace the curve of a colour (default: the colour picker) into a named dataset."""
-        from .digitize import trace_color
 
         cal = self._need_calibration()
         color = color or self.color.value
@@ -315,7 +314,6 @@ class DigitizerWidget:
         """Trace the one curve through a clicked pixel (column, row) into a named dataset, drawn over the image."""
         import warnings
 
-        from .digitize import TraceWarning, trace_curve
 
         cal = self._need_calibration()
         name = name or self.name.value
@@ -330,7 +328,6 @@ class DigitizerWidget:
 
     def remove_trace(self, name: str) -> None:
         """Remove a traced dataset."""
-        from .digitize import DigitizeError
 
         if name not in self.traces:
             raise DigitizeError(f"no trace named {name!r}; traces: {', '.join(self.traces) or 'none'}")
@@ -341,7 +338,6 @@ class DigitizerWidget:
 
     def undo(self) -> str:
         """Take back the last reference point, clicked point or trace; returns what was undone."""
-        from .digitize import DigitizeError
 
         if not self.history:
             raise DigitizeError("nothing to undo")
@@ -382,7 +378,6 @@ class DigitizerWidget:
 
     def overlay(self, name: str, points: int = 60):
         """Draw the interpolator rebuilt from a dataset over the image; returns its pixel path."""
-        from .curves import Curve
 
         cal = self._need_calibration()
         values = self.traces[name] if name in self.traces else np.asarray(self.points)
@@ -396,7 +391,6 @@ class DigitizerWidget:
     def record(self, **figure):
         """A :class:`~csfmini.digitize.Digitization` of everything traced and clicked, each
         dataset with its method and settings."""
-        from .digitize import Digitization
 
         rec = Digitization.start(self.image_path, self._need_calibration(), **figure)
         for name, values in self.traces.items():

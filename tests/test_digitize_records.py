@@ -37,10 +37,11 @@ def test_only_png_and_jpeg_are_opened(tmp_path):
 def test_images_above_the_pixel_limit_are_refused_before_decoding(tmp_path, monkeypatch):
     from PIL import Image
     Image.new("RGB", (300, 200), "white").save(tmp_path / "big.png")
-    monkeypatch.setattr(dz, "MAX_IMAGE_PIXELS", 50_000)
+    import csfmini.digitize_base as base  # load_image reads the limit where it is defined
+    monkeypatch.setattr(base, "MAX_IMAGE_PIXELS", 50_000)
     with pytest.raises(ImageError, match=r"has 300 x 200 = 60000 pixels; at most MAX_IMAGE_PIXELS = 50000"):
         load_image(tmp_path / "big.png")
-    assert dz.MAX_IMAGE_PIXELS == 50_000
+    assert base.MAX_IMAGE_PIXELS == 50_000
     monkeypatch.undo()
     assert load_image(tmp_path / "big.png").shape == (200, 300, 3)
 

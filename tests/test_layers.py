@@ -31,7 +31,7 @@ LAYERS = [
     {"checks"},
     {"gear"},
     {"selection"},
-    {"digitize_raster", "digitize_pdf", "digitize", "digitize_map", "drawings", "strainwave", "widgets",
+    {"digitize_base", "digitize_raster", "digitize_pdf", "digitize", "digitize_map", "drawings", "strainwave", "widgets",
      "digitizer_widget", "motion_widgets", "review", "cli", "__init__"},
 ]
 RANK = {m: i for i, layer in enumerate(LAYERS) for m in layer}
