@@ -527,7 +527,7 @@ class DesignReview:
         _show(self.ranking_out, self.ranking_table())
         _show(self.motor_out, widgets.HTML(self.motor_side_html()))
         if self.plots:
-            _show(self.plot_out, self.figure())
+            _show(self.plot_out, self.figure_image())
 
     # -- views ---------------------------------------------------------------------------------------
     def assumptions(self) -> pd.DataFrame:
@@ -763,6 +763,14 @@ class DesignReview:
         for ax, draw in zip(fig.subplots(1, 3), (self._draw_stiffness, self._draw_lives, self._draw_efficiency)):
             draw(ax)
         return fig
+
+    def figure_image(self):
+        """:meth:`figure` as a PNG image to display (in a notebook, an Output widget or Voila alike)."""
+        from IPython.display import Image
+
+        buf = io.BytesIO()
+        self.figure().savefig(buf, format="png", dpi=90)
+        return Image(data=buf.getvalue(), format="png")
 
     # -- the report -------------------------------------------------------------------------------------
     def header(self, date: str | None = None) -> dict:
