@@ -966,13 +966,19 @@ def _stamp(st: os.stat_result) -> tuple:
     return st.st_dev, st.st_ino, st.st_size, st.st_mtime_ns, st.st_ctime_ns
 
 
+#: the largest curve file read (the shipped ones are 20 kB)
+MAX_FILE_BYTES = 64 * 2**20
+
+
 def _read_bytes(path: Path) -> tuple[bytes, tuple]:
     """The file's bytes as one consistent read (the file unchanged during it), and its stat stamp."""
     for _ in range(200):
         try:
             with open(path, "rb") as f:
                 before = _stamp(os.fstat(f.fileno()))
-                data = f.read()
+                if before[2] > MAX_FILE_BYTES:
+                    raise CurveDataError(f"{path}: {before[2]} bytes; a curve file may have at most {MAX_FILE_BYTES} bytes")
+                data = f.read(MAX_FILE_BYTES + 1)
                 after = _stamp(os.fstat(f.fileno()))
         except FileNotFoundError:
             time.sleep(0.002)  # a writer that deletes before it writes

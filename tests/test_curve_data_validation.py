@@ -314,3 +314,10 @@ def test_fuzz_curve_files(tmp_path_factory, rows, good_header, bom):
     numeric = d[[c for c in CURVE_COLUMNS["efficiency"] if c != "source"]].to_numpy(dtype=float)
     assert np.isfinite(numeric).all() and len(d) >= 2
     assert ((d["efficiency_percent"] > 0) & (d["efficiency_percent"] <= 100)).all()
+
+
+def test_an_oversized_file_is_refused(tmp_path, monkeypatch):
+    _write(tmp_path, "efficiency", [EFF_HEADER, *_efficiency_rows()])
+    monkeypatch.setattr(curves, "MAX_FILE_BYTES", 100)
+    with pytest.raises(CurveDataError, match=r"efficiency.csv: \d+ bytes; a curve file may have at most 100 bytes"):
+        curve_data("efficiency", tmp_path)
