@@ -73,6 +73,9 @@ FS_RULES = (("list 4, from the duty", "list 4"), ("list 4, high accuracy require
 MARGIN_CAP = 9.99  #: margins above 999 % are displayed as "> 999 %" (the number stays in the data)
 _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 _ANGLE_CHECKS = ("windup", "position_error")  # rad in the data, arc-min on the page
+_WIDGET_CSS = ("<style>.review-table,.review-motor-table{border-collapse:collapse;font-size:0.9em}"
+               ".review-table td,.review-table th,.review-motor-table td,.review-motor-table th"
+               "{padding:1px 6px;border-bottom:1px solid #ddd;text-align:left;vertical-align:top}</style>")
 
 
 # -- formatting, as engineers write numbers ----------------------------------------------------------
@@ -364,8 +367,8 @@ class DesignReview:
         self.min_frequency = _float("f min [Hz]", min_natural_frequency, "review-min-frequency", "190px", "90px")
         self.variant = widgets.Dropdown(options=[BEST] + [g.code for g in gears()], value=BEST, description="variant")
         # -- the report
-        self.project = widgets.Text(value=project, description="project")
-        self.revision = widgets.Text(value=revision, description="revision")
+        self.project = widgets.Text(value=project, description="project", layout=widgets.Layout(width="260px"))
+        self.revision = widgets.Text(value=revision, description="revision", layout=widgets.Layout(width="160px"))
         self.export_button = widgets.Button(description="export HTML report")
         self.pdf_button = widgets.Button(description="export PDF")
         self.export_status = widgets.HTML()
@@ -522,10 +525,10 @@ class DesignReview:
                               f'<ul style="margin-top:0">{notes}</ul>')
         if self.error:
             return
-        _show(self.assumptions_out, self.assumptions())
+        _show(self.assumptions_out, widgets.HTML(_WIDGET_CSS + _html_table(self.assumptions(), "review-table")))
         _show(self.checks_out, self.checks_view())
         _show(self.ranking_out, self.ranking_table())
-        _show(self.motor_out, widgets.HTML(self.motor_side_html()))
+        _show(self.motor_out, widgets.HTML(_WIDGET_CSS + self.motor_side_html()))
         if self.plots:
             _show(self.plot_out, self.figure_image())
 
@@ -930,11 +933,13 @@ data/errata.csv; {e(head['curves'])}.</small></p>
                                     self.temperature, self.life_basis, self.life, self.service_factor])
         motor = widgets.VBox([widgets.HTML("<b>motor and load</b>"), self.motor, self.motor_on, self.motor_rated,
                               self.motor_peak, self.motor_inertia, self.load_inertia, self.min_frequency])
-        report = widgets.VBox([widgets.HTML("<b>variant and report</b>"), self.variant, self.project, self.revision,
-                               widgets.HBox([self.export_button, self.pdf_button]), self.export_status])
+        duty.layout = widgets.Layout(min_width="540px")
+        assumptions.layout = widgets.Layout(min_width="310px")
+        report = widgets.HBox([self.variant, self.project, self.revision, self.export_button, self.pdf_button,
+                               self.export_status])
         return widgets.VBox([
             widgets.HTML("<h2>CSF-mini design review</h2>"),
-            widgets.HBox([duty, assumptions, motor, report]),
+            widgets.HBox([duty, assumptions, motor]), report,
             self.verdict, widgets.HTML("<b>assumptions in use</b>"), self.assumptions_out,
             widgets.HBox([self.checks_out, widgets.VBox([self.ranking_out, self.motor_out])]), self.plot_out,
         ])

@@ -17,12 +17,29 @@ def test_voila_design_review_updates_verdict_and_table(tmp_path):
         checks = page.locator(".review-checks")
         checks.get_by_text("average_torque").wait_for(timeout=30_000)
         assert "5.5" in checks.inner_text()  # CSF-11-50's average torque limit (Table 2)
+        page.locator("img[src^='data:image/png']").first.wait_for(timeout=60_000)  # the plots follow the tables
+        page.set_viewport_size({"width": 1400, "height": 2900})  # Voila scrolls inside its page: show all of it
+        page.screenshot(path=str(screenshot_dir(tmp_path) / "design_review.png"))
+        page.set_viewport_size({"width": 1400, "height": 1100})
         elapsed = page.evaluate(SET_AND_TIME, [".review-torque-0 input", "12"])
         verdict.get_by_text("CSF-14-80-1U passes every check").wait_for(timeout=30_000)
         page.wait_for_function("document.querySelector('.review-checks').innerText.includes('11')", timeout=30_000)
         assert "CSF-14-80-1U" in verdict.inner_text() and elapsed > 0
         page.locator(".review-checks").get_by_text("23").first.wait_for(timeout=30_000)  # CSF-14-80 repeated peak (Table 2)
-        page.screenshot(path=str(screenshot_dir(tmp_path) / "design_review.png"), full_page=True)
+        # the motor's speed limit apart from Table 2's; capped margins and the unit of a pure number
+        assert "the motor's limit governs" in verdict.inner_text()
+        assert "> 999 %" in checks.inner_text() and "–" in checks.inner_text()
+        assumptions = page.locator(".review-assumptions")
+        assert "impact loads" in assumptions.inner_text()  # list 4 chosen from the emergency stop, and why
+        # an assumption changed in the page reaches the checks: fw of list 3
+        page.evaluate(SET_AND_TIME, [".review-load-factor input", "1.5"])
+        assumptions.get_by_text("Normal operation (1.2–1.5)").wait_for(timeout=30_000)
+        # the duty from a motion, with the load inertia: the natural frequency on the motor side
+        page.evaluate(SET_AND_TIME, [".review-load-inertia input", "0.02"])
+        page.locator(".review-source button", has_text="motion").click()
+        page.locator(".review-assumptions").get_by_text("J·α + friction").wait_for(timeout=30_000)
+        page.wait_for_function("document.querySelector('.review-motor-side').innerText.includes(' Hz (not checked)')",
+                               timeout=30_000)  # √(K1/J)/2π of the reviewed variant
 
 
 def test_jupyterlab_opens_a_notebook(tmp_path):
