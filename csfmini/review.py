@@ -70,6 +70,7 @@ BEST = "best candidate"
 SOURCES = (("phase table", "phases"), ("motion", "motion"))
 FS_RULES = (("list 4, from the duty", "list 4"), ("list 4, high accuracy required", "high accuracy"),
             ("entered value", "entered"))
+LOW_MARGIN = 0.05  #: a passing margin below 5 % gets a word in the verdict
 MARGIN_CAP = 9.99  #: margins above 999 % are displayed as "> 999 %" (the number stays in the data)
 _SUPERSCRIPT = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 _ANGLE_CHECKS = ("windup", "position_error")  # rad in the data, arc-min on the page
@@ -340,9 +341,8 @@ class DesignReview:
         self.axial_load = _float("Fa [N]", axial_load, "review-axial-load")
         self.axial_arm = _float("La [mm]", float(units.to_mm(axial_arm)), "review-axial-arm")
         # -- the assumptions
-        self.load_factor = widgets.BoundedFloatText(value=load_factor, min=1.0, max=3.0, step=0.1, description="fw (list 3)",
-                                                    layout=widgets.Layout(width="190px"), style={"description_width": "90px"})
-        self.load_factor.add_class("review-load-factor")
+        # a plain FloatText: a value outside list 3's 1-3 is refused with a message, not clamped in the browser
+        self.load_factor = _float("fw (list 3)", load_factor, "review-load-factor", "190px", "90px")
         self.fs_rule = widgets.Dropdown(options=list(FS_RULES), value="list 4", description="fs limit",
                                         layout=widgets.Layout(width="300px"), style={"description_width": "90px"})
         self.fs_rule.add_class("review-fs-rule")
@@ -660,6 +660,10 @@ class DesignReview:
                 text += (f"; {', '.join(flips)} would pass at the nominal curve: the verdict on the motor depends on the "
                          "estimate (digitize the catalog's figures, notebook 06, to decide)")
             lines.append(text)
+        applicable = self.report.table[self.report.table["holds"].notna()]["margin"]
+        if self.report.passes and applicable.min() < LOW_MARGIN:
+            lines.append(f"the smallest margin is {format_margin(applicable.min())} ({applicable.idxmin()}): the variant "
+                         "is at its limit there; a service factor above 1 (assumptions) asks for a reserve")
         lines.append("the gear's own checks use catalog values (Tables 2, 3, 13, 21-23; equations 8-17) and do not "
                      "depend on the curves; stiffness and hysteresis are typical values (Tables 14-17)")
         return lines

@@ -108,8 +108,8 @@ def test_load_factor_reaches_the_bearing_life(review):
     assert before / review.report.table.loc["bearing_life", "value"] == pytest.approx(1.5 ** (10 / 3), rel=1e-9)
     assert "Normal operation (1.2–1.5) / Operation with impact and vibration (1.5–3)" in \
         review.assumptions().loc["load factor fw (list 3)", "basis"]
-    review.load_factor.value = 3.0  # BoundedFloatText: 1 to 3, list 3's range
-    assert review.options.load_factor == 3.0
+    review.load_factor.value = 5.0  # outside list 3: refused, named, not clamped
+    assert review.load_factor.value == 5.0 and "load_factor must lie in [1, 3] (list 3), got 5.0" in review.verdict_text
 
 
 def test_static_safety_limit_by_list_4_with_its_reason(review):
@@ -206,6 +206,16 @@ def test_motor_verdict_depends_on_the_estimate_and_says_so(review):
     assert "FAILS" in review.verdict_text and "RMS motor torque" in review.verdict_text
     text = " ".join(review.uncertainty())
     assert "motor_rms_torque would pass at the nominal curve" in text and "pessimistic end" in text
+
+
+def test_a_margin_at_its_limit_gets_a_word(review):
+    """CSF-11-30-1U: momentary torque 8 N·m against Table 2's 8.5 N·m, margin 8.5 / 8 - 1 = 6.25 %; with the
+    emergency stop at 8.3 N·m the margin is 8.5 / 8.3 - 1 = 2.4 %, below 5 %."""
+    review.variant.value = "CSF-11-30-1U"
+    assert not any("at its limit" in line for line in review.uncertainty())
+    review.momentary[0].value = 8.3
+    assert review.report.passes
+    assert any(line.startswith("the smallest margin is 2.4 % (momentary_torque)") for line in review.uncertainty())
 
 
 def test_uncertainty_of_the_verdict(review):
