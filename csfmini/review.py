@@ -911,7 +911,7 @@ data/errata.csv; {e(head['curves'])}.</small></p>
             page = self.export(Path(tmp) / "report.html", date)
             cmd = [exe, "--headless", "--no-sandbox", "--disable-gpu", "--disable-background-networking",
                    "--disable-component-update", "--disable-sync", "--no-first-run", f"--user-data-dir={tmp}/profile",
-                   "--no-pdf-header-footer", f"--print-to-pdf={p}", page.as_uri()]
+                   "--no-pdf-header-footer", "--print-to-pdf-no-header", f"--print-to-pdf={p}", page.as_uri()]
             run = subprocess.run(cmd, capture_output=True, timeout=timeout, check=False)
         if run.returncode != 0 or not p.exists() or p.stat().st_size == 0:
             raise RuntimeError(f"chromium could not print the report (exit {run.returncode}): "

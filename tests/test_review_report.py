@@ -6,7 +6,7 @@ from __future__ import annotations
 
 import pytest
 
-from browser import browser, screenshot_dir
+from browser import browser
 from csfmini import __version__
 from csfmini.review import DesignReview, chromium_path, data_version
 
@@ -42,7 +42,7 @@ def test_html_report_in_chromium(review, tmp_path):
         assert "CSF-11-50-1U passes every check" in page.locator(".verdict").inner_text()
         assert "±5 percentage points" in page.locator("ul.uncertainty").inner_text()
         page.emulate_media(media="print")
-        page.screenshot(path=str(screenshot_dir(tmp_path) / "design_review_report.png"), full_page=True)
+        page.screenshot(path=str(tmp_path / "design_review_report.png"), full_page=True)
     assert [u for u in requests if not u.startswith(("file:", "data:"))] == []
 
 
