@@ -277,17 +277,19 @@ def strain_wave_animation(ratio=30, *, frames=36, turns=1.0, fixed="circular_spl
     >>> html.count("frames[") >= 2, "https://" in html
     (True, False)
     """
-    import matplotlib.pyplot as plt
+    import matplotlib as mpl
     from matplotlib.animation import FuncAnimation
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure  # no pyplot: the notebook's backend is left alone
 
     if fixed not in ("circular_spline", "flexspline"):
         raise InvalidInputError(f"fixed must be 'circular_spline' or 'flexspline', got {fixed!r}")
     if int(frames) < 1:
         raise InvalidInputError(f"frames must be at least 1, got {frames!r}")
     ncols = 3 if zooms else 1
-    fig, axes = plt.subplots(1, ncols, figsize=(3.2 * ncols + 1.4, 3.4), squeeze=False,
-                             gridspec_kw={"width_ratios": [1.4] + [1] * (ncols - 1)})
-    axes = axes[0]
+    fig = Figure(figsize=(3.2 * ncols + 1.4, 3.4))
+    FigureCanvasAgg(fig)
+    axes = fig.subplots(1, ncols, squeeze=False, gridspec_kw={"width_ratios": [1.4] + [1] * (ncols - 1)})[0]
     fig.subplots_adjust(left=0.01, right=0.99, bottom=0.01, top=0.86, wspace=0.05)
     title = fig.suptitle("", fontsize=9)
 
@@ -308,13 +310,10 @@ def strain_wave_animation(ratio=30, *, frames=36, turns=1.0, fixed="circular_spl
         return out
 
     anim = FuncAnimation(fig, frame, frames=int(frames), blit=False)
-    try:
-        fig.set_dpi(dpi)
-        # JPEG frames: a third of the size of PNG ones for these flat-coloured drawings
-        with plt.rc_context({"animation.frame_format": "jpeg"}):
-            html = anim.to_jshtml(fps=8, default_mode="loop")
-    finally:
-        plt.close(fig)
+    fig.set_dpi(dpi)
+    # JPEG frames: a third of the size of PNG ones for these flat-coloured drawings
+    with mpl.rc_context({"animation.frame_format": "jpeg"}):
+        html = anim.to_jshtml(fps=8, default_mode="loop")
     return _offline_player(html)
 
 
