@@ -104,7 +104,7 @@ CHECKS: tuple[Check, ...] = (
     Check("momentary_count", "allowable number of momentary events (equation 8, at most 1e4)",
           "expected number of events", "events", False),
     Check("max_input_speed", "maximum input speed", "maximum input speed (Table 2)", "r/min", True),
-    Check("motor_speed", "maximum input speed", "the motor's maximum speed", "r/min", True),
+    Check("motor_speed", "maximum input speed", "motor's maximum speed", "r/min", True),
     Check("average_input_speed", "average input speed", "limit for average input speed (Table 2)", "r/min", True),
     Check("wave_generator_life", "wave generator life (equation 9)", "required life", "h", False,
           "rated torque at 2000 r/min input (line 157)"),
@@ -127,9 +127,9 @@ CHECKS: tuple[Check, ...] = (
           "Hz", False, "K1 is a typical value (Tables 14-16, line 670)"),
     Check("case_bolts", "largest torque, momentary included", "torque transmission capacity of the case bolts (Tables 21, 22)", "N·m", True),
     Check("flange_bolts", "largest torque, momentary included", "torque transmission capacity of the output flange bolts (Table 23)", "N·m", True),
-    Check("motor_rms_torque", "RMS motor torque over the cycle", "the motor's rated torque", "N·m", True,
+    Check("motor_rms_torque", "RMS motor torque over the cycle", "motor's rated torque", "N·m", True,
           "with the curves, at the pessimistic end of their uncertainty band"),
-    Check("motor_peak_torque", "peak motor torque", "the motor's peak torque", "N·m", True,
+    Check("motor_peak_torque", "peak motor torque", "motor's peak torque", "N·m", True,
           "with the curves, at the pessimistic end of their uncertainty band"),
     Check("inertia_ratio", "inertia ratio J_load / (R² (J_motor + J_gear))", "maximum inertia ratio", "–", True),
 )
@@ -675,5 +675,5 @@ def check(gear, duty: DutyCycle, options: SelectionOptions | None = None, **over
     if passes:
         applicable = table[table["holds"].notna()]
         explanations.append("every applicable check holds; smallest margin "
-                            f"{applicable['margin'].min():.1%} ({applicable['margin'].idxmin()})")
+                            f"{100 * applicable['margin'].min():.1f} % ({applicable['margin'].idxmin()})")
     return CheckReport(gear.code, passes, table, explanations, opts)

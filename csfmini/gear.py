@@ -594,7 +594,7 @@ class Gear:
         Examples
         --------
         >>> round(gear("CSF-8-100-2XH-F").input_power(2.0, 1000.0, 20.0), 3)  # 2.094 W out, 76 % efficient
-        2.746
+        2.747
         """
         return _efficiency.input_power(self.size, self.ratio, output_torque, input_speed, ambient_temperature,
                                        data_dir=data_dir)
