@@ -25,3 +25,10 @@ def test_two_setup_commands():
 def test_every_notebook_is_listed():
     for nb in sorted((Path(__file__).resolve().parents[1] / "notebooks").glob("*.ipynb")):
         assert f"`{nb.name}`" in README, nb.name
+
+
+def test_the_mapping_shown_is_the_shipped_one():
+    """The README's digitizing example is data/figures/synthetic_catalog_page.toml, word for word."""
+    block = re.search(r"```toml\n(.*?)```", README, re.S).group(1)
+    shipped = (Path(__file__).resolve().parents[1] / "data" / "figures" / "synthetic_catalog_page.toml").read_text(encoding="utf-8")
+    assert block.strip() == shipped.strip()
