@@ -10,6 +10,7 @@ from . import units
 from .catalog import data_dir, errata, source, table, table_names
 from .errors import (
     CatalogError,
+    CurveDataError,
     CurveUnavailableError,
     DutyCycleError,
     InvalidCodeError,
@@ -41,7 +42,7 @@ __version__ = "0.1.0"
 
 __all__ = [
     "units", "data_dir", "errata", "source", "table", "table_names",
-    "CatalogError", "CurveUnavailableError", "DutyCycleError", "InvalidCodeError", "InvalidInputError",
+    "CatalogError", "CurveDataError", "CurveUnavailableError", "DutyCycleError", "InvalidCodeError", "InvalidInputError",
     "ModelRequiredError", "OutOfRangeError",
     "MODELS", "RATIOS", "SIZES", "Gear", "InputBearing", "OutputBearing", "Stiffness", "gear", "gears",
     "average_load_torque", "average_output_speed", "momentary_torque_count", "wave_generator_life",

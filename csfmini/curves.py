@@ -45,7 +45,7 @@ import pandas as pd
 
 from ._validate import as_array, choice, result
 from .catalog import data_dir as _package_data_dir
-from .errors import InvalidInputError, OutOfRangeError
+from .errors import CurveDataError, InvalidInputError, OutOfRangeError
 from .variants import RATIOS, SIZES
 
 __all__ = ["Curve", "CurveFamily", "FamilyStack", "Work", "BLOCK", "blocks", "scratch", "CurveValue", "CurveDataError", "CurveFile", "CURVE_NAMES", "CURVE_COLUMNS",
@@ -55,11 +55,6 @@ SCALES = ("linear", "log")
 METHODS = ("pchip", "linear")
 EXTRAPOLATE = ("raise", "clip", "linear")
 _LN10 = math.log(10.0)
-
-
-class CurveDataError(OutOfRangeError):
-    """A curve data file (CSV or ``provenance.json``) that cannot be served: names the file, the line
-    (1-based, as an editor counts) and what is valid."""
 
 
 class CurveValue(NamedTuple):
@@ -917,7 +912,7 @@ def curve_dir(data_dir=None) -> Path:
     >>> curve_dir("no/such/folder")
     Traceback (most recent call last):
     ...
-    csfmini.curves.CurveDataError: data_dir 'no/such/folder' does not exist; give a folder of curve CSV files (efficiency.csv, efficiency_compensation.csv, no_load_running_torque.csv, input_shaft_load_1U.csv), or None for the shipped data
+    csfmini.errors.CurveDataError: data_dir 'no/such/folder' does not exist; give a folder of curve CSV files (efficiency.csv, efficiency_compensation.csv, no_load_running_torque.csv, input_shaft_load_1U.csv), or None for the shipped data
     """
     if data_dir is not None:
         label, value = "data_dir", data_dir
@@ -1047,12 +1042,12 @@ def _load(kind: str, path: Path, parse):
         return value, digest
 
 
-def _settled_bad(path: Path, data: bytes, reads: int = 3, pause: float = 0.003) -> bool:
-    """True when the file still holds exactly these bytes on a few re-reads a few ms apart (a bad
-    file, not one caught in the middle of a rewrite). An empty file (a writer truncates before it
-    writes) is watched for 0.2 s."""
+def _settled_bad(path: Path, data: bytes, reads: int = 5, pause: float = 0.01) -> bool:
+    """True when the file still holds exactly these bytes on a few re-reads 10 ms apart (a bad
+    file, not one caught in the middle of a rewrite; only the error path waits). An empty file (a
+    writer truncates before it writes, and may be descheduled in between) is watched for 1 s."""
     if not data:
-        reads, pause = 20, 0.01
+        reads, pause = 50, 0.02
     for _ in range(reads):
         time.sleep(pause)
         try:

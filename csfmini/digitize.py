@@ -34,6 +34,7 @@ from __future__ import annotations
 import datetime
 import hashlib
 import json
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -419,9 +420,19 @@ def write_curve_file(folder, curve: str, frame: pd.DataFrame, entry: dict, *, co
     prov_text = _dumps(prov)  # fails here, before any file is written, if something cannot be JSON
     body = frame[order].to_csv(index=False, float_format=f"%.{int(digits)}g", lineterminator="\n")
     folder.mkdir(parents=True, exist_ok=True)
-    path.write_text(f"# curve: {curve}\n# source: {note}; see provenance.json\n" + body, encoding="utf-8")
-    prov_path.write_text(prov_text + "\n", encoding="utf-8")
+    _write_atomic(path, f"# curve: {curve}\n# source: {note}; see provenance.json\n" + body)
+    _write_atomic(prov_path, prov_text + "\n")
     return path
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    """Write beside the target, then rename over it: a reader (the curve cache) never sees half a file."""
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
+    try:
+        tmp.write_text(text, encoding="utf-8")
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
 
 
 @dataclass

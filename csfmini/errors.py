@@ -15,6 +15,7 @@ __all__ = [
     "OutOfRangeError",
     "DutyCycleError",
     "CurveUnavailableError",
+    "CurveDataError",
 ]
 
 
@@ -50,3 +51,8 @@ class DutyCycleError(InvalidInputError):
 
 class CurveUnavailableError(CatalogError):
     """A value that only a catalog figure gives, when csfmini has no data for that figure."""
+
+
+class CurveDataError(OutOfRangeError):
+    """A curve data file (CSV or ``provenance.json``) that cannot be served: names the file, the line
+    (1-based, as an editor counts) and what is valid."""

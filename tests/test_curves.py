@@ -79,7 +79,9 @@ def test_family_interpolates_between_neighbours_in_its_scale():
 # -- the numpy evaluation against scipy, the locator, the stacked grid --------------------------------
 @settings(deadline=None, max_examples=200)
 @given(st.lists(st.integers(-500, 500), min_size=2, max_size=14, unique=True),
-       st.lists(st.floats(-1e3, 1e3, allow_subnormal=False), min_size=14, max_size=14), st.booleans())
+       # values down to 1e-6 or exactly 0: scipy, the reference, overflows on a step of 2e-308
+       st.lists(st.one_of(st.just(0.0), st.floats(1e-6, 1e3), st.floats(-1e3, -1e-6)), min_size=14, max_size=14),
+       st.booleans())
 def test_pchip_is_scipys(xs, ys, flat):
     """The slopes and the polynomials are scipy.interpolate.PchipInterpolator's (to rounding),
     flat stretches and sign changes included."""
