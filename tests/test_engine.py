@@ -227,3 +227,20 @@ def test_natural_frequency_and_position_error_checks():
     assert plain["natural_frequency_ok"].isna().all() and plain["position_error_ok"].isna().all()
     with pytest.raises(InvalidInputError, match="min_natural_frequency needs load_inertia"):
         csfmini.select(duty, min_natural_frequency=50.0)
+
+
+def test_an_impacts_bearing_loads_count_in_p0_and_the_moment():
+    """An E-stop that also throws 400 N radially at Lr = 20 mm: Frmax, Mmax and P0 take the
+    event's load (equations 15, 17 with the maxima), the averages of the life do not."""
+    base = dict(radial_load=50.0, radial_arm=0.02)
+    quiet = DutyCycle([1.0], [10.0], [1.0], momentary=csfmini.Momentary(5.0, 10.0, 0.05), **base)
+    hard = DutyCycle([1.0], [10.0], [1.0], momentary=csfmini.Momentary(5.0, 10.0, 0.05, radial_load=400.0), **base)
+    a = csfmini.select(quiet).set_index("code").loc["CSF-14-100-1U"]
+    b = csfmini.select(hard).set_index("code").loc["CSF-14-100-1U"]
+    ob = csfmini.gear("CSF-14-100-1U").output_bearing
+    Mmax = csfmini.max_moment_load(400.0, 0.0, 0.02, 0.0, ob.offset)
+    assert b["moment_load_value"] == pytest.approx(Mmax, rel=1e-12)
+    P0 = csfmini.static_equivalent_load(400.0, 0.0, Mmax, ob.pitch_diameter)
+    assert b["static_safety_value"] == pytest.approx(csfmini.static_safety_factor(ob.static_rating, P0), rel=1e-12)
+    assert b["bearing_life_value"] == a["bearing_life_value"]  # the life averages the phases only
+    assert b["static_safety_limit"] == 3.0  # and the event is an impact (list 4)
