@@ -32,6 +32,7 @@ SHAPES = ("trapezoid", "s-curve")
 RPM = 2.0 * math.pi / 60.0  #: one r/min [rad/s]: the speeds of a duty are in r/min, the profile's in rad/s
 _SAMPLES_PER_PIECE = 50  #: points per analytic piece in the profile's time/position/... arrays
 _MAX_SUBDIVISIONS = 2 ** 14
+_LARGEST = 1e12  #: the largest move angle [rad] and time [s] taken (30,000 years; beyond it sums overflow)
 
 
 class MotionError(InvalidInputError):
@@ -63,6 +64,8 @@ def _positive_time(name: str, value: Any, *, zero_ok: bool = False) -> float:
         raise MotionError(str(exc)) from None
     if x < 0 or (x == 0 and not zero_ok):
         raise MotionError(f"{name} must be {'>= 0' if zero_ok else '> 0'} [s], got {x!r}")
+    if x > _LARGEST:
+        raise MotionError(f"{name} must be at most {_LARGEST:g} s, got {x!r}")
     return x
 
 
@@ -232,6 +235,8 @@ class MotionProfile:
             raise MotionError(str(exc)) from None
         if th == 0:
             raise MotionError("angle must be nonzero [rad] (a move needs a distance), got 0.0")
+        if abs(th) > _LARGEST:
+            raise MotionError(f"angle must lie in [-{_LARGEST:g}, {_LARGEST:g}] rad, got {th!r}")
         T = _positive_time("move_time", move_time)
         dw = _positive_time("dwell", dwell, zero_ok=True)
         try:
@@ -244,10 +249,20 @@ class MotionProfile:
             raise MotionError(f"accel_fraction must lie in (0, 0.5], got {f!r}")
         if not 0.0 < fj <= 1.0:
             raise MotionError(f"jerk_fraction must lie in (0, 1], got {fj!r}")
+        try:
+            with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+                moves = [(sign, prefix, cls._move_pieces(sign * th, T, f, shape, fj, prefix))
+                         for sign, prefix in (((1.0, ""), (-1.0, "return: ")) if return_move else ((1.0, ""),))]
+            values = [x for _, _, pieces in moves for piece in pieces for x in piece[1:]]
+        except (ZeroDivisionError, OverflowError):
+            values = [math.inf]
+        if not all(math.isfinite(x) for x in values) or any(0 < abs(x) < 1e-300 for x in values):
+            raise MotionError(f"the move of {th!r} rad in {T!r} s (accel_fraction {f!r}) needs speeds, accelerations "
+                              "or jerks beyond floating point: give a move time and angle of a real machine")
         out, p = [], 0.0
-        for sign, prefix in ((1.0, ""), (-1.0, "return: ")) if return_move else ((1.0, ""),):
+        for sign, prefix, pieces in moves:
             v = a = 0.0
-            for name, d, acc, jerk in cls._move_pieces(sign * th, T, f, shape, fj, prefix):
+            for name, d, acc, jerk in pieces:
                 piece = _Poly(name, d, p, v, acc, jerk)
                 out.append(piece)
                 p, v, a = piece.end()
@@ -329,8 +344,14 @@ class MotionProfile:
         if (dt <= 0).any():
             i = int(np.argmax(dt <= 0)) + 1
             raise MotionError(f"time must increase strictly [s]: time[{i}] = {float(t[i])!r} follows time[{i - 1}] = {float(t[i - 1])!r}")
-        v = np.gradient(x, t)
-        a = np.gradient(v, t)
+        with np.errstate(over="ignore", divide="ignore", invalid="ignore", under="ignore"):
+            v = np.gradient(x, t)
+            a = np.gradient(v, t)
+        for label, q in (("velocity", v), ("acceleration", a)):
+            if not np.isfinite(q).all():
+                i = int(np.argmax(~np.isfinite(q)))
+                raise MotionError(f"the trajectory's {label} overflows (is not finite) at time[{i}] = {float(t[i])!r} s: "
+                                  "the samples are too close in time for their positions")
         piece = _Samples(str(name), _frozen(t - t[0]), _frozen(x), _frozen(v), _frozen(a))
         return cls([piece], start=float(t[0]))
 
@@ -556,7 +577,18 @@ def _torque_model(load_inertia, friction_torque, viscous_friction, gravity_torqu
 
 
 def _fine(pieces, starts, torque, n: int, varying: np.ndarray):
-    """Phase arrays (piece id, duration, travel, velocity change, torque) with ``n`` sub-phases per varying piece."""
+    """Phase arrays (piece id, duration, travel, velocity change, torque) with ``n`` sub-phases per
+    varying piece; a torque that overflows is a MotionError."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        out = _fine_arrays(pieces, starts, torque, n, varying)
+    tq = out[4]
+    if not np.isfinite(tq).all():
+        raise MotionError("the motion's output torque overflows (is not finite) somewhere: give the inertia, "
+                          "friction and motion of a real machine")
+    return out
+
+
+def _fine_arrays(pieces, starts, torque, n: int, varying: np.ndarray):
     ids, dur, trav, dv, tq = [], [], [], [], []
     for k, (pc, t0) in enumerate(zip(pieces, starts)):
         if isinstance(pc, _Samples):
@@ -589,9 +621,14 @@ def _figures(dur, trav, tq):
     w = np.abs(trav)
     W = w.sum()
     a = np.abs(tq)
-    tav = np.cbrt((w * a**3).sum() / W) if W > 0 else 0.0
-    total = dur.sum()
-    return tav, W / total, math.sqrt(float((dur * tq * tq).sum() / total))
+    with np.errstate(over="ignore", invalid="ignore", under="ignore"):
+        tav = np.cbrt((w * a**3).sum() / W) if W > 0 else 0.0
+        total = dur.sum()
+        out = (float(tav), float(W / total), math.sqrt(float((dur * tq * tq).sum() / total)))
+    if not all(math.isfinite(x) for x in out):
+        raise MotionError(f"the motion's torques (up to {float(a.max()):.3g} N·m over {float(total):.3g} s) overflow "
+                          "the average load torque: give the torques, inertias and times of a real machine")
+    return out
 
 
 def phases_from_motion(profile: MotionProfile, load_inertia, *, friction_torque=0.0, viscous_friction=0.0,
@@ -679,9 +716,11 @@ def phases_from_motion(profile: MotionProfile, load_inertia, *, friction_torque=
     for k, (pc, s) in enumerate(zip(pieces, starts)):
         if isinstance(pc, _Poly):
             tau = np.linspace(0.0, pc.duration, 9)[1:-1]
-            th, om, al = (np.broadcast_to(q, tau.shape) for q in pc.at(tau))
-            T = np.broadcast_to(torque(s + tau, th, om, al), tau.shape)
-            varying[k] = np.ptp(T) > 1e-12 * max(1.0, float(np.abs(T).max()))
+            with np.errstate(over="ignore", invalid="ignore"):
+                th, om, al = (np.broadcast_to(q, tau.shape) for q in pc.at(tau))
+                T = np.broadcast_to(torque(s + tau, th, om, al), tau.shape)
+                # an overflow counts as varying: the fine evaluation then names it
+                varying[k] = not np.isfinite(T).all() or np.ptp(T) > 1e-12 * max(1.0, float(np.abs(T).max()))
     n = 8
     fine = _fine(pieces, starts, torque, n, varying)
     if varying.any():
@@ -700,9 +739,10 @@ def phases_from_motion(profile: MotionProfile, load_inertia, *, friction_torque=
     peak = float(np.abs(tq).max())
     # merge neighbours of one piece, one direction, one torque bin and one acceleration bin
     alpha = dv / dur
-    width = tol * peak if peak > 0 else 1.0
+    width = tol * peak if tol * peak > 0 else 1.0  # a denormal peak makes tol·peak 0
     amax = float(np.abs(alpha).max())
-    key = np.column_stack([ids, np.sign(trav), np.round(tq / width), np.round(alpha / (tol * amax)) if amax > 0 else 0 * ids])
+    a_width = tol * amax if tol * amax > 0 else 1.0
+    key = np.column_stack([ids, np.sign(trav), np.round(tq / width), np.round(alpha / a_width)])
     start = np.concatenate([[True], (key[1:] != key[:-1]).any(axis=1)])
     first = np.flatnonzero(start)
     D = np.add.reduceat(dur, first)
@@ -710,11 +750,15 @@ def phases_from_motion(profile: MotionProfile, load_inertia, *, friction_torque=
     V = np.add.reduceat(dv, first)
     w = np.abs(trav)
     Wg = np.add.reduceat(w, first)
-    cube = np.add.reduceat(w * np.abs(tq) ** 3, first)
-    mean = np.add.reduceat(dur * tq, first) / D
-    with np.errstate(invalid="ignore", divide="ignore"):
+    with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+        cube = np.add.reduceat(w * np.abs(tq) ** 3, first)
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        mean = np.add.reduceat(dur * tq, first) / D
         cube_mean = np.sign(mean) * np.cbrt(cube / Wg)
     Tg = np.where(Wg > 0, cube_mean, mean)
+    if not np.isfinite(Tg).all():
+        raise MotionError(f"the phase torques (up to {peak:.3g} N·m) overflow their cube mean: give the torques "
+                          "of a real machine")
     names = []  # the groups are in piece order: an analytic piece's sub-phases are "k/m", a trajectory's keep its name
     for k, m in enumerate(np.bincount(ids[first].astype(np.intp), minlength=len(pieces)).tolist()):
         name = pieces[k].name
@@ -819,7 +863,14 @@ def brake_stop(brake_torque, speed, load_inertia, *, friction_torque=0.0, reflec
     if (n == 0).any():
         raise InvalidInputError("speed must be nonzero [r/min]: the momentary event is a stop from a speed, got 0.0")
     Tb, n, J, Tf, Jr = np.broadcast_arrays(Tb, n, J, Tf, Jr)
-    alpha = (Tb + Tf) / (J + Jr)
-    T = -np.sign(n) * (J * alpha - Tf)
-    t = np.abs(n) * RPM / alpha
+    with np.errstate(over="ignore", under="ignore", invalid="ignore", divide="ignore"):
+        alpha = (Tb + Tf) / (J + Jr)
+        T = -np.sign(n) * (J * alpha - Tf)
+        t = np.abs(n) * RPM / alpha
+    bad = ~(np.isfinite(alpha) & np.isfinite(T) & np.isfinite(t) & (t > 0))
+    if bad.any():
+        i = int(np.argmax(bad.ravel()))
+        raise InvalidInputError(
+            f"brake_stop: the stop of {float(J.ravel()[i]):g} kg·m² from {float(n.ravel()[i]):g} r/min on "
+            f"{float(Tb.ravel()[i]):g} N·m has no finite, nonzero deceleration and duration: give the values of a real machine")
     return result(T), result(n * 1.0), result(t)

@@ -191,7 +191,9 @@ def _gear_input_torque(size, ratio, torque, input_speed, efficiency, ambient_tem
     R = ratio.astype(float)[:, None]
     T = np.abs(torque)
     if efficiency is not None:
-        out = np.broadcast_to(T[None, :] / (R * efficiency), (V, P))
+        with np.errstate(over="ignore"):
+            out = np.broadcast_to(T[None, :] / (R * efficiency), (V, P))
+        _finite("gear input torque |T| / (R·η)", out)
         return out, out, [f"fixed efficiency {efficiency:g}, no no-load running torque"] * V
     cs, ranges, a_min = _curves(data_dir)
     lo, hi = ranges["input_speed"]
@@ -237,23 +239,41 @@ def _kernel(size, ratio, gear_inertia, torque, speed, duration, acceleration, mo
             ambient_temperature, data_dir):
     """Validated arrays -> (motor speed, nominal torque, pessimistic torque) of shape (V, P), peak speeds, notes."""
     R = ratio.astype(float)[:, None]
-    n_in = speed[None, :] * R
-    a_in = acceleration[None, :] * R
+    with np.errstate(over="ignore", invalid="ignore"):
+        n_in = speed[None, :] * R
+        a_in = acceleration[None, :] * R
+        inertial = (gear_inertia + motor_inertia)[:, None] * a_in
+        # the largest speed within a phase of constant acceleration: its average + |α| t / 2 (motion.phase_peak_speed)
+        peak_speed = (np.abs(speed) + np.abs(acceleration) * duration / 2 / RPM)[None, :] * R
+    _finite("motor speed or inertia torque", n_in, inertial, peak_speed)
     Tg, Tg_p, notes = _gear_input_torque(size, ratio, torque, n_in, efficiency, ambient_temperature, data_dir)
     s = np.where(torque != 0, np.sign(torque), np.where(speed != 0, np.sign(speed), 1.0))[None, :]
-    inertial = (gear_inertia + motor_inertia)[:, None] * a_in
-    Tm = s * Tg + inertial
-    Tm_p = s * Tg_p + inertial
-    # the largest speed within a phase of constant acceleration: its average + |α| t / 2
-    peak_speed = (np.abs(speed) + np.abs(acceleration) * duration / 2 / RPM)[None, :] * R  # motion.phase_peak_speed
+    with np.errstate(over="ignore", invalid="ignore"):
+        Tm = s * Tg + inertial
+        Tm_p = s * Tg_p + inertial
+    _finite("motor torque", np.where(np.isnan(Tg), 0.0, Tm), np.where(np.isnan(Tg_p), 0.0, Tm_p))
     return n_in, Tm, Tm_p, peak_speed, notes
+
+
+def _finite(what: str, *arrays) -> None:
+    """An overflow (not the NaN of a speed above the curves) is bad input, named."""
+    for a in arrays:
+        if not np.isfinite(a).all():
+            raise InvalidInputError(f"the {what} overflows (is not finite): give the torques, speeds, durations, "
+                                    "accelerations and inertias of a real machine")
 
 
 def _figures(Tm, Tm_p, peak_speed, duration) -> dict[str, np.ndarray]:
     total = duration.sum()
     out = {}
     for suffix, T in (("", Tm), ("_pessimistic", Tm_p)):
-        out["rms_torque" + suffix] = np.sqrt((T * T * duration).sum(axis=-1) / total)
+        with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+            square = T * T * duration
+            rms = np.sqrt(square.sum(axis=-1) / total)
+        if (np.isfinite(T) & ~np.isfinite(square)).any() or np.isinf(rms).any() or not np.isfinite(total):
+            raise InvalidInputError("the rms motor torque overflows (is not finite): give the torques and durations "
+                                    "of a real machine")
+        out["rms_torque" + suffix] = rms
         out["peak_torque" + suffix] = np.abs(T).max(axis=-1)
         out["max_speed" + suffix] = peak_speed.max(axis=-1)
     return out

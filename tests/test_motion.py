@@ -269,3 +269,35 @@ def test_phases_keep_travel_time_and_peaks(angle, sign, move_time, fraction, dwe
     a_max = w / ta if shape == "trapezoid" else w / (ta - ta / 4)
     assert ph.peak_torque == pytest.approx(inertia * a_max + friction, rel=1e-9, abs=1e-12)
     assert ph.max_speed * RPM == pytest.approx(w, rel=1e-9)
+
+
+def test_regression_denormal_friction():
+    """Found by the property test: friction 5e-324 N·m (a denormal) made the merge width 0 and
+    divided by it."""
+    ph = phases_from_motion(MotionProfile.point_to_point(1.0, 1.0, accel_fraction=0.5), 0.0, friction_torque=5e-324)
+    assert ph.names == ["accelerate", "decelerate"] and ph.peak_torque == 5e-324
+
+
+def test_overflowing_motions_are_named():
+    """Moves beyond floating point (1e-300 s) and torques whose cube overflows raise MotionError."""
+    with pytest.raises(MotionError, match="beyond floating point"):
+        MotionProfile.point_to_point(1.0, 1e-300)
+    with pytest.raises(MotionError, match="overflow"):
+        phases_from_motion(MotionProfile.point_to_point(1.0, 1.0), 1e300)
+    with pytest.raises(MotionError, match="overflow"):
+        phases_from_motion(MotionProfile.point_to_point(1.0, 1.0), 1e120, viscous_friction=1.0)
+
+
+def test_extreme_samples_and_brakes_are_named():
+    """Found by fuzzing: samples 1e-227 s apart, a brake stop from 1e-320 r/min (its duration
+    underflows to 0) and a denormal inertia (its deceleration overflows) raise named errors."""
+    with pytest.raises(MotionError, match="velocity overflows"):
+        MotionProfile.from_samples([0.0, 1e-227, 2e-227], [0.0, 1e200, 0.0])
+    with pytest.raises(InvalidInputError, match="no finite, nonzero deceleration and duration"):
+        brake_stop(1.0, 1e-320, 1.0, friction_torque=423.0)
+    with pytest.raises(InvalidInputError, match="no finite, nonzero deceleration and duration"):
+        brake_stop(1.0, 1.0, 1e-320)
+    with pytest.raises(MotionError, match=r"angle must lie in \[-1e\+12, 1e\+12\] rad"):
+        MotionProfile.point_to_point(1e300, 1.0)
+    with pytest.raises(MotionError, match="move_time must be at most 1e\\+12 s"):
+        MotionProfile.point_to_point(1.0, 1e300)

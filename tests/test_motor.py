@@ -196,3 +196,14 @@ def test_select_reports_the_pessimistic_motor_figures():
         got = ranked.loc[code, "motor_peak_torque_value"]
         assert (np.isnan(got) and np.isnan(md.peak_torque_pessimistic)) or got == pytest.approx(md.peak_torque_pessimistic)
         assert ranked.loc[code, "inertia_ratio_value"] == pytest.approx(md.inertia_ratio(0.02))
+
+
+def test_overflows_are_named():
+    """Found by fuzzing: a denormal fixed efficiency, a huge acceleration or rotor inertia make the
+    motor torque overflow: InvalidInputError, not a RuntimeWarning."""
+    with pytest.raises(InvalidInputError, match="overflows"):
+        motor_duty(11, 50, 1e-6, Duty([1.0], [10.0], [1.0], [0.0]), efficiency=2.2e-311)
+    with pytest.raises(InvalidInputError, match="overflows"):
+        motor_duty(11, 50, 1e-6, Duty([0.0, 0.0], [0.0, 0.0], [0.0, 1.0], [3.6e306, 0.0]))
+    with pytest.raises(InvalidInputError, match="overflows"):
+        motor_duty(11, 50, 1e-6, Duty([0.0, 0.0], [0.0, 0.0], [0.0, 1.0], [1.0, 0.0]), 2.7e152, efficiency=1.0)
