@@ -561,7 +561,11 @@ def _torque_model(load_inertia, friction_torque, viscous_friction, gravity_torqu
                 e = ext_fn(t, theta, omega)
                 e = np.broadcast_to(np.asarray(e, dtype=float), np.shape(t))
             except (TypeError, ValueError):  # a function of scalars only: evaluate it point by point
-                e = np.array([float(ext_fn(*args)) for args in zip(np.ravel(t), np.ravel(theta), np.ravel(omega))])
+                try:
+                    e = np.array([float(ext_fn(*args)) for args in zip(np.ravel(t), np.ravel(theta), np.ravel(omega))])
+                except (TypeError, ValueError) as exc:
+                    raise MotionError(f"external_torque must be a number [N·m] or a function f(t, θ, ω) returning "
+                                      f"torques [N·m]; calling it failed: {exc}") from None
                 e = e.reshape(np.shape(t))
             bad = ~np.isfinite(e)
             if bad.any():

@@ -125,6 +125,8 @@ def test_scalar_external_function_and_its_errors():
     move = MotionProfile.point_to_point(1.0, 0.3)
     ph = phases_from_motion(move, 0.0, external_torque=lambda t, th, om: math.cos(t))
     assert abs(average_load_torque(ph.torque, ph.speed, ph.duration)) > 0.9
+    with pytest.raises(MotionError, match="calling it failed"):
+        phases_from_motion(move, 0.0, external_torque=lambda t, th, om: "heavy")
     with pytest.raises(MotionError, match="external_torque returned nan"):
         phases_from_motion(move, 0.0, external_torque=lambda t, th, om: np.full(np.shape(t), np.nan))
 
