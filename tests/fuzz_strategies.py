@@ -296,5 +296,15 @@ def assert_finite(value: Any, what: str = "result", allow_inf: bool = False, all
 
 
 def close(a, b, rel=1e-9, abs_=0.0) -> bool:
+    if isinstance(a, tuple) and hasattr(a, "_fields") or dataclasses.is_dataclass(a):
+        fields = a._fields if hasattr(a, "_fields") else [f.name for f in dataclasses.fields(a)]
+        return all(getattr(a, f) == getattr(b, f) if isinstance(getattr(a, f), str) else close(getattr(a, f), getattr(b, f), rel, abs_)
+                   for f in fields)
+    if isinstance(a, dict):
+        return a.keys() == b.keys() and all(a[k] == b[k] if isinstance(a[k], (str, bool, np.bool_)) else close(a[k], b[k], rel, abs_)
+                                            for k in a)
+    if isinstance(a, pd.DataFrame):
+        return a.shape == b.shape and all(a[c].equals(b[c]) if a[c].dtype.kind not in "fi" else close(a[c], b[c], rel, abs_)
+                                          for c in a.columns)
     a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
     return a.shape == b.shape and bool(np.all(np.isclose(a, b, rtol=rel, atol=abs_) | ((a == b))))

@@ -76,16 +76,21 @@ KNOWN_BUGS.extend([
     (lambda fn, e: _unit_conversion(fn) and raised_in(e, "units.py"), "test_bug_unit_conversions_unchecked"),
     (lambda fn, e: type(e) is KeyError and "is not one csfmini converts to" in str(e), "test_bug_magnitude_unknown_unit"),
     (lambda fn, e: type(e) is TypeError and getattr(fn, "__name__", "") == "gears", "test_bug_gears_non_iterable"),
+    (lambda fn, e: not is_named(e) and raised_in(e, "gear.py"), "test_bug_gear_methods_raw_errors"),
+    (lambda fn, e: getattr(fn, "__name__", "") == "efficiency_map" and not is_named(e), "test_bug_efficiency_map_unchecked"),
     (lambda fn, e: getattr(fn, "__name__", "") in ("table", "source") and raised_in(e, "catalog.py")
      and not is_named(e), "test_bug_table_name_not_checked"),
 ])
 fuzz_strategies.KNOWN_WARNINGS.extend([
     (lambda fn, w: issubclass(w.category, np.exceptions.ComplexWarning), "test_bug_complex_accepted"),
     (_overflow_warning, "test_bug_overflow_warning_leaks"),
+    (lambda fn, w: getattr(fn, "__name__", "") == "efficiency_map" and "UnitStrippedWarning" in w.category.__name__,
+     "test_bug_efficiency_map_unchecked"),
 ])
 fuzz_strategies.KNOWN_ACCEPTS.extend([
     (lambda fn, v: _bool_in_list(v), "test_bug_boolean_in_list_accepted"),
     (lambda fn, v: _unit_conversion(fn), "test_bug_unit_conversions_unchecked"),
+    (lambda fn, v: getattr(fn, "__name__", "") == "efficiency_map", "test_bug_efficiency_map_unchecked"),
 ])
 
 # Documented non-finite results (the allow-list): none of the public functions documents an
@@ -95,6 +100,7 @@ ALLOWED_NON_FINITE: dict[str, str] = {
     "backlash": "Table 18 has no size 5 (NaN for size 5)",
     "allowable_radial_load": "Table 13 defines it for the 1U and 2XH-J shafts only (NaN for the 2XH-F)",
     "flange_bolts_capacity": "Tables 21-23: NaN where the model has no output flange joint",
+    "table views": "Gear properties that are catalog tables (dimensions, assembly_tolerances, ...): a blank cell is NaN",
 }
 
 NAN_ = float("nan")
@@ -771,3 +777,192 @@ def test_gear_constructor(size, ratio, model, special):
         return
     assert call(csfmini.gear, out.code).code == out.code
     assert isinstance(out.rated_torque, float) and math.isfinite(out.rated_torque)
+
+
+# ================================================================================================
+# Gear: every property of all 39 variants, the partial codes and the -SP versions
+# ================================================================================================
+GEAR_PROPERTIES = sorted(n for n, v in vars(csfmini.Gear).items() if isinstance(v, property))
+ALL_CODES = CODES + PARTIAL + [c + "-SP" for c in CODES[::7]]
+
+
+def _gear_property(g, name):
+    return getattr(g, name)
+
+
+@pytest.mark.parametrize("code", ALL_CODES)
+def test_gear_properties(code):
+    """Each property of each variant: a finite value (NaN only where ALLOWED_NON_FINITE documents it),
+    or for a partial code a ModelRequiredError (a CatalogError) naming what is missing."""
+    g = csfmini.gear(code)
+    for name in GEAR_PROPERTIES + ["to_series"]:
+        out = call(_gear_property, g, name) if name != "to_series" else call(g.to_series)
+        if raised(out):
+            # a value the catalog does not give for this model (Table 19 is for the 2XH only), or a
+            # partial code's missing model: a CatalogError (ModelRequiredError) saying so
+            assert isinstance(out.exc, csfmini.CatalogError), f"{code}.{name} raised {out}"
+            continue
+        if isinstance(out, pd.Series) and name == "to_series":
+            out = out.drop(labels=[k for k in ALLOWED_NON_FINITE if k in out.index])
+            out = pd.to_numeric(out, errors="coerce").dropna() if out.dtype == object else out
+        documented_nan = (name in ALLOWED_NON_FINITE or (name == "output_bearing" and g.model == "2XH-F")
+                          or isinstance(out, pd.DataFrame))  # ALLOWED_NON_FINITE["table views"]
+        assert_finite(out, f"{code}.{name}", allow_nan=documented_nan)
+        if isinstance(out, float) and name != "axial_force_angle":
+            assert out >= 0 or math.isnan(out), f"{code}.{name} = {out}"
+    # the catalog's orderings (Table 2): rated <= repeated peak <= momentary; average limit <= repeated peak
+    assert g.rated_torque <= g.repeated_peak_torque <= g.momentary_torque_limit
+    assert g.average_torque_limit <= g.repeated_peak_torque
+    assert g.average_input_speed_limit <= g.max_input_speed
+    if g.model not in csfmini.MODELS:  # partial code
+        return
+    s = g.stiffness
+    assert s.T1 < s.T2 and 0 < s.K1 <= s.K2 <= s.K3
+    assert math.isclose(s.theta1, s.T1 / s.K1, rel_tol=1e-12)
+
+
+# -- Gear's methods, fuzzed ------------------------------------------------------------------------
+gear_codes = st.sampled_from(ALL_CODES)
+SPEED_RANGE, TEMPERATURE_RANGE = (500.0, 3500.0), (-10.0, 40.0)
+
+
+@fuzz(200)
+@given(st.data())
+def test_gear_rated_life_and_natural_frequency(data):
+    g = csfmini.gear(data.draw(gear_codes))
+    basis = data.draw(st.one_of(st.sampled_from(["L10", "L50"]), st.sampled_from(["l10", "L90", "", None, 10, True])))
+    out = call(g.rated_life, basis)
+    if raised(out):
+        assert basis not in ("L10", "L50"), out
+    else:
+        assert basis in ("L10", "L50") and out == {"L10": 7000.0, "L50": 35000.0}[basis]
+    spec = {"load_inertia": Arg(num(1e-9, 10), "kg*m^2")}
+
+    def oracle(out, load_inertia):
+        assert math.isclose(out, math.sqrt(g.stiffness.K1 / load_inertia) / (2 * math.pi), rel_tol=1e-9)
+
+    fuzz_function(data, g.natural_frequency, spec, oracle, valid_may_raise=g.model not in csfmini.MODELS)
+
+
+@fuzz(200)
+@given(st.data())
+def test_gear_efficiency_and_no_load_torque(data):
+    g = csfmini.gear(data.draw(gear_codes))
+    Tr = g.rated_torque
+    spec = {"input_speed": Arg(num(*SPEED_RANGE), "r/min"), "ambient_temperature": Arg(num(*TEMPERATURE_RANGE), "degC"),
+            "load_torque": Arg(st.one_of(num(0.1 * Tr, 3 * Tr), num(-3 * Tr, -0.1 * Tr)), "N*m")}
+    uncertainty = data.draw(st.booleans())
+
+    def oracle(out, input_speed, ambient_temperature, load_torque):
+        value = out.value if uncertainty else out
+        assert 0 < value <= 1
+        if uncertainty:
+            assert 0 <= out.uncertainty < 1 and isinstance(out.source, str) and out.source
+        # eq. (figure 9): below rated torque η = Ke(α) η_R <= η_R (at rated torque)
+        at_rated = call(g.efficiency, input_speed, ambient_temperature, Tr)
+        assert value <= at_rated * (1 + 1e-12)
+
+    fuzz_function(data, lambda **kw: g.efficiency(**kw, return_uncertainty=uncertainty), spec, oracle,
+                  vectorize=not uncertainty)
+    spec2 = {"input_speed": spec["input_speed"], "ambient_temperature": spec["ambient_temperature"]}
+
+    def oracle2(out, input_speed, ambient_temperature):
+        assert out > 0
+
+    fuzz_function(data, g.no_load_running_torque, spec2, oracle2)
+
+
+@fuzz(200)
+@given(st.data())
+def test_gear_input_torque_power_loss(data):
+    g = csfmini.gear(data.draw(gear_codes))
+    Tr = g.rated_torque
+    spec = {"output_torque": Arg(st.one_of(num(0.1 * Tr, 3 * Tr), num(-3 * Tr, -0.1 * Tr)), "N*m"),
+            "input_speed": Arg(num(*SPEED_RANGE), "r/min"), "ambient_temperature": Arg(num(*TEMPERATURE_RANGE), "degC")}
+
+    def oracle(out, output_torque, input_speed, ambient_temperature):
+        # the input delivers at least the output power: Tin >= |T| / R (efficiency <= 1)
+        assert out >= abs(output_torque) / g.ratio * (1 - 1e-12)
+        power = call(g.input_power, output_torque, input_speed, ambient_temperature)
+        loss = call(g.power_loss, output_torque, input_speed, ambient_temperature)
+        assert not raised(power) and not raised(loss)
+        omega = input_speed * 2 * math.pi / 60
+        assert math.isclose(power, out * omega, rel_tol=1e-9), (power, out * omega)
+        assert math.isclose(loss, power - abs(output_torque) * omega / g.ratio, rel_tol=1e-6, abs_tol=1e-9 * power)
+        assert loss >= -1e-12
+
+    fuzz_function(data, g.input_torque, spec, oracle)
+
+
+@fuzz(100)
+@given(st.data())
+def test_gear_efficiency_map(data):
+    g = csfmini.gear(data.draw(gear_codes))
+    Tr = g.rated_torque
+    arrays = lambda lo, hi: st.lists(num(lo, hi), min_size=1, max_size=3)
+    spec = {"input_speeds": Arg(arrays(*SPEED_RANGE), "r/min"), "ambient_temperatures": Arg(arrays(*TEMPERATURE_RANGE), "degC"),
+            "load_torques": Arg(arrays(0.1 * Tr, 2 * Tr), "N*m")}
+
+    def oracle(out, input_speeds, ambient_temperatures, load_torques):
+        assert len(out) == len(input_speeds) * len(ambient_temperatures) * len(load_torques)
+        assert ((out["efficiency"] > 0) & (out["efficiency"] <= 1)).all()
+        assert (out["power_loss_W"] >= -1e-12).all()
+
+    fuzz_function(data, g.efficiency_map, spec, oracle, vectorize=False)
+
+
+@fuzz(200)
+@given(st.data())
+def test_gear_positioning_budget_and_bolts(data):
+    g = csfmini.gear(data.draw(gear_codes))
+    spec = {"torque": Arg(num(-3 * g.momentary_torque_limit, 3 * g.momentary_torque_limit), "N*m")}
+    oldham = data.draw(st.one_of(st.booleans(), st.sampled_from([None, 1, "no"])))
+
+    def oracle(out, torque):
+        assert isinstance(out, pd.Series)
+        # windup is the stiffness model's, lost motion max(2θ, h) + b
+        theta = csfmini.torsion_angle(abs(torque), g.stiffness.T1, g.stiffness.T2, g.stiffness.K1, g.stiffness.K2, g.stiffness.K3)
+        assert any(math.isclose(v, theta, rel_tol=1e-9, abs_tol=1e-15) for v in out.to_numpy(dtype=float)), out
+
+    def positioning_budget(torque):
+        return g.positioning_budget(torque, oldham=oldham)
+
+    out, plain, mode = fuzz_function(data, positioning_budget, spec,
+                                     oracle if isinstance(oldham, bool) else None, vectorize=False, valid_may_raise=True)
+    if mode in ("valid", "quantity") and raised(out):
+        assert g.model not in csfmini.MODELS or not isinstance(oldham, bool) or g.size == 5, out
+    # zero torque: an infinite margin, undocumented (test_bug_zero_load_margin_is_inf)
+    spec_b = {"torque": Arg(num(1e-6, 3 * g.momentary_torque_limit), "N*m",
+                            bad=bad("N*m").filter(lambda v: not (isinstance(v, float) and (v == 0 or 0 < v < 1e-300))))}
+
+    def oracle_b(out, torque):
+        assert isinstance(out, pd.DataFrame) and len(out)
+        for _, row in out.iterrows():
+            if torque > 0:
+                assert math.isclose(row["margin"], row["capacity"] / torque - 1, rel_tol=1e-9)
+            assert bool(row["holds"]) == (row["capacity"] >= torque)
+
+    out, _, mode = fuzz_function(data, g.check_bolts, spec_b, oracle_b, vectorize=False, valid_may_raise=True)
+    if mode in ("valid", "quantity") and raised(out):
+        assert g.model not in csfmini.MODELS, out
+
+
+@fuzz(200)
+@given(st.data())
+def test_gear_input_shaft(data):
+    g = csfmini.gear(data.draw(st.sampled_from([c for c in ALL_CODES if "1U" in c] + ["CSF-8-100-2XH-F", "CSF-8-100"])))
+    spec = {"axial_load": Arg(num(0, 30), "N")}
+    out, plain, mode = fuzz_function(data, g.input_shaft_allowable_radial_load, spec, None, valid_may_raise=True)
+    if not raised(out) and mode in ("valid", "quantity"):
+        assert out > 0
+        assert g.model == "1U"
+    # zero radial load: an infinite margin, undocumented (test_bug_zero_load_margin_is_inf)
+    spec2 = {"radial_load": Arg(num(1e-6, 100), "N", bad=bad("N").filter(lambda v: not (isinstance(v, float) and (v == 0 or 0 < v < 1e-300)))),
+             "axial_load": Arg(num(0, 30), "N")}
+
+    def oracle(out, radial_load, axial_load):
+        allowed = g.input_shaft_allowable_radial_load(axial_load)
+        assert math.isclose(out["allowable_radial_load"], allowed, rel_tol=1e-12)
+        assert bool(out["holds"]) == (radial_load <= allowed)
+
+    fuzz_function(data, g.check_input_shaft, spec2, oracle, vectorize=False, valid_may_raise=True)
