@@ -296,6 +296,8 @@ def assert_finite(value: Any, what: str = "result", allow_inf: bool = False, all
 
 
 def close(a, b, rel=1e-9, abs_=0.0) -> bool:
+    if a is None or b is None:
+        return a is b
     if isinstance(a, tuple) and hasattr(a, "_fields") or dataclasses.is_dataclass(a):
         fields = a._fields if hasattr(a, "_fields") else [f.name for f in dataclasses.fields(a)]
         return all(getattr(a, f) == getattr(b, f) if isinstance(getattr(a, f), str) else close(getattr(a, f), getattr(b, f), rel, abs_)

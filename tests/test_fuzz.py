@@ -966,3 +966,343 @@ def test_gear_input_shaft(data):
         assert bool(out["holds"]) == (radial_load <= allowed)
 
     fuzz_function(data, g.check_input_shaft, spec2, oracle, vectorize=False, valid_may_raise=True)
+
+
+# ================================================================================================
+# duty.py: DutyCycle, Momentary, Oscillation and every constructor
+# ================================================================================================
+MOMENTARY_BAD = st.sampled_from([(8.0, 0.0, 0.05), (8.0, 60, 0.0), (8.0, 60, -1.0), (NAN_, 60, 0.05), (8.0, 60), (8.0, 60, 0.05, 0),
+                                 (8.0, 60, 0.05, -5), (8.0, "60", 0.05), (True, 60, 0.05), {"torque": 8.0}, "8, 60, 0.05",
+                                 [8.0, 60, 0.05, 1000, 5], {"torque": 8, "speed": 60, "duration": 0.05, "colour": 1}, 5.0,
+                                 (8.0, 60, 1e308, 1e308), (1e308, 60, 0.05)])
+OSCILLATION_BAD = st.sampled_from([(10, 0.0), (10, 181.0), (10, 500.0), (0, 45), (-1, 45), (10, NAN_), (10,), "10, 45",
+                                   {"oscillations_per_minute": 10}, (True, 45), (10, 45, 1), 1.0])
+
+
+@st.composite
+def duty_kwargs(draw, loads=True):
+    T, N, t = draw(phases(torque=(-40.0, 40.0), speed=(-500.0, 500.0), duration=(0.0, 10.0)))
+    kw = {"torque": T, "speed": N, "duration": t}
+    if draw(st.booleans()):
+        kw["momentary"] = draw(st.tuples(num(-40, 40), num(1, 500).map(lambda v: v * draw(st.sampled_from([1, -1]))),
+                                         num(1e-3, 1), st.one_of(num(1, 1e5), st.none())))
+        if kw["momentary"][3] is None:
+            kw["momentary"] = kw["momentary"][:3]
+    if loads and draw(st.booleans()):
+        kw["radial_load"] = draw(st.one_of(num(0, 500), st.lists(num(0, 500), min_size=len(T), max_size=len(T))))
+        kw["radial_arm"] = draw(num(0, 0.1))
+        if draw(st.booleans()):
+            kw["axial_load"] = draw(st.one_of(num(0, 500), st.lists(num(0, 500), min_size=len(T), max_size=len(T))))
+            kw["axial_arm"] = draw(num(0, 0.1))
+        if draw(st.booleans()):
+            kw["oscillation"] = draw(st.tuples(num(0.1, 100), num(0.5, 180)))
+    if draw(st.booleans()):
+        kw["names"] = [f"p{i}" for i in range(len(T))]
+    if draw(st.booleans()):
+        kw["acceleration"] = draw(st.one_of(num(-100, 100), st.lists(num(-100, 100), min_size=len(T), max_size=len(T))))
+    return kw
+
+
+DUTY_UNITS = {"torque": "N*m", "speed": "r/min", "duration": "s", "radial_load": "N", "axial_load": "N",
+              "radial_arm": "m", "axial_arm": "m", "acceleration": "rad/s^2"}
+
+
+def _duty_spec(kw):
+    spec = {}
+    for k, v in kw.items():
+        if k == "momentary":
+            spec[k] = Arg(st.just(v), None, bad=MOMENTARY_BAD)
+        elif k == "oscillation":
+            spec[k] = Arg(st.just(v), None, bad=OSCILLATION_BAD)
+        elif k == "names":
+            spec[k] = Arg(st.just(v), None, bad=st.sampled_from([["a"], [1, 2, 3, 4, 5], "abc", [None] * 5, 7]))
+        else:
+            spec[k] = Arg(st.just(v), DUTY_UNITS[k], bad=phase_bad())
+    return spec
+
+
+def _check_duty(d, kw):
+    """A duty's figures against the formula functions and the hand sums."""
+    T, N, t = (np.asarray(kw[k], dtype=float) for k in ("torque", "speed", "duration"))
+    assert math.isclose(d.average_torque, csfmini.average_load_torque(T, N, t), rel_tol=1e-12, abs_tol=1e-300)
+    assert math.isclose(d.average_output_speed, np.sum(np.abs(N) * t) / t.sum(), rel_tol=1e-12)
+    assert math.isclose(d.cycle_time, t.sum(), rel_tol=1e-12)
+    assert d.peak_torque == np.abs(T).max()
+    assert d.max_output_speed == np.abs(N).max()
+    assert d.n_phases == len(T) and len(d.names) == len(T)
+    assert d.has_bearing_loads == ("radial_load" in kw or "axial_load" in kw)
+    Fr, Fa = d.loads()
+    assert Fr.shape == Fa.shape == (len(T),) and (Fr >= 0).all() and (Fa >= 0).all()
+    frame = d.to_frame()
+    assert list(frame["torque_Nm"]) == list(T) and list(frame["duration_s"]) == list(t)
+    return frame
+
+
+@fuzz(300)
+@given(st.data())
+def test_duty_cycle(data):
+    kw = data.draw(duty_kwargs())
+    spec = _duty_spec(kw)
+    kwargs, plain, mode = draw_args(data, spec)
+    out = call(csfmini.DutyCycle, allow=DOCUMENTED_WARNINGS, **kwargs)
+    if known(out):
+        return
+    refusable = must_refuse(kwargs, spec)
+    if raised(out):
+        assert mode == "bad", f"valid {plain} raised {out}"
+        assert isinstance(out.exc, csfmini.DutyCycleError) or isinstance(out.exc, csfmini.InvalidInputError), out
+        return
+    if refusable and all(fuzz_strategies.known_accept(csfmini.DutyCycle, kwargs[k]) for k in refusable):
+        return
+    assert not refusable, f"DutyCycle accepted {[(k, kwargs[k]) for k in refusable]}"
+    if mode == "bad":  # accepted: it must still be a duty whose figures are finite and consistent
+        plain = {k: v for k, v in kwargs.items()}
+        if any(hasattr(v, "_REGISTRY") for v in plain.values()):
+            return
+    frame = _check_duty(out, plain)
+    assert_finite(frame.select_dtypes("number"), "to_frame")
+    if mode in ("valid", "quantity") and "momentary" in plain:
+        m = out.momentary
+        assert isinstance(m, csfmini.Momentary) and m.torque == plain["momentary"][0]
+    # round trips: frame -> DutyCycle and records -> DutyCycle give the same duty
+    extra = {k: plain[k] for k in ("radial_arm", "axial_arm", "momentary", "oscillation") if k in plain}
+    back = call(csfmini.DutyCycle.from_frame, frame, allow=DOCUMENTED_WARNINGS, **extra)
+    if known(back):
+        return
+    assert not raised(back), back
+    assert back.average_torque == out.average_torque and back.names == out.names
+    again = call(csfmini.DutyCycle.from_records, frame.to_dict("records"), allow=DOCUMENTED_WARNINGS, **extra)
+    assert not raised(again) and again.average_output_speed == out.average_output_speed
+
+
+@fuzz(200)
+@given(torque=st.one_of(num(-100, 100), bad("N*m")), speed=st.one_of(num(-1000, 1000), bad("r/min")),
+       duration=st.one_of(num(0, 1), bad("s")), occurrences=st.one_of(st.none(), num(0, 1e6), bad("1")),
+       radial=st.one_of(st.none(), num(0, 1e3), bad("N")), axial=st.one_of(st.none(), num(0, 1e3), bad("N")))
+def test_momentary(torque, speed, duration, occurrences, radial, axial):
+    out = call(csfmini.Momentary, torque, speed, duration, occurrences, radial, axial)
+    if raised(out) or known(out):
+        return
+    for name, v, u in (("torque", torque, "N*m"), ("speed", speed, "r/min"), ("duration", duration, "s"),
+                       ("occurrences", occurrences, "1"), ("radial_load", radial, "N"), ("axial_load", axial, "N")):
+        if v is not None and _contains_refusable(v, u) and not fuzz_strategies.known_accept(csfmini.Momentary, v):
+            raise AssertionError(f"Momentary accepted {name}={v!r}")
+    assert_finite(out)
+    assert out.speed != 0 and out.duration > 0 and (out.occurrences is None or out.occurrences > 0)
+    assert (out.radial_load is None or out.radial_load >= 0) and (out.axial_load is None or out.axial_load >= 0)
+    assert call(csfmini.Momentary.coerce, out) == out
+    assert call(csfmini.Momentary.coerce, None) is None
+    same = call(csfmini.Momentary.coerce, (out.torque, out.speed, out.duration, out.occurrences))
+    assert same.torque == out.torque and same.occurrences == out.occurrences
+
+
+@fuzz(200)
+@given(value=st.one_of(MOMENTARY_BAD, OSCILLATION_BAD, st.sampled_from(WRONG_TYPES + EDGE_NUMBERS)),
+       kind=st.sampled_from(["momentary", "oscillation"]))
+def test_coerce(value, kind):
+    cls = csfmini.Momentary if kind == "momentary" else csfmini.Oscillation
+    out = call(cls.coerce, value, allow=DOCUMENTED_WARNINGS)
+    if raised(out) or out is None:
+        assert out is None and value is None or raised(out), out
+        return
+    assert isinstance(out, cls)
+    assert_finite(out)
+
+
+@fuzz(200)
+@given(n1=st.one_of(num(0, 1e3), bad("1")), phi=st.one_of(num(0, 200), bad("deg")))
+def test_oscillation(n1, phi):
+    out = call(csfmini.Oscillation, n1, phi, allow=DOCUMENTED_WARNINGS)
+    if raised(out) or known(out):
+        return
+    for v in (n1, phi):
+        assert not _contains_refusable(v, "1") or fuzz_strategies.known_accept(csfmini.Oscillation, v), f"accepted {v!r}"
+    assert out.oscillations_per_minute > 0 and 0 < out.half_angle <= 180
+    assert_finite(out)
+
+
+@fuzz(200)
+@given(st.data())
+def test_momentary_from_brake(data):
+    spec = {"brake_torque": Arg(num(0.01, 50), "N*m"), "speed": Arg(num(1, 500).map(lambda v: -v), "r/min"),
+            "load_inertia": Arg(num(1e-5, 1), "kg*m^2"), "friction_torque": Arg(num(0, 5), "N*m"),
+            "reflected_inertia": Arg(num(0, 0.1), "kg*m^2")}
+
+    def oracle(out, brake_torque, speed, load_inertia, friction_torque, reflected_inertia):
+        # everything decelerates at α = (Tb + Tf) / (J + Jr); the gear carries the load's share
+        # J α - Tf = (J Tb - Jr Tf) / (J + Jr), against the motion
+        assert isinstance(out, csfmini.Momentary) and out.speed == speed
+        J, Jr = load_inertia, reflected_inertia
+        alpha = (brake_torque + friction_torque) / (J + Jr)
+        assert math.isclose(out.duration, abs(speed) * 2 * math.pi / 60 / alpha, rel_tol=1e-9)
+        hand = -math.copysign(1, speed) * (J * brake_torque - Jr * friction_torque) / (J + Jr)
+        assert math.isclose(out.torque, hand, rel_tol=1e-9, abs_tol=1e-12), (out.torque, hand)
+
+    fuzz_function(data, csfmini.Momentary.from_brake, spec, oracle, vectorize=False, positional=("brake_torque", "speed", "load_inertia"))
+
+
+# -- the file constructors: CSV and TOML texts, valid and mangled, through temporary files ----------
+import tempfile  # noqa: E402
+from pathlib import Path  # noqa: E402
+
+CELL = st.one_of(num(-50, 50).map(repr), st.sampled_from(["", "nan", "inf", "-inf", "1e400", "x", "True", "1,5", "  3 ", "0x10",
+                                                          "1" * 400, '"2"', "None", "-0"]))
+
+
+@st.composite
+def csv_text(draw):
+    T, N, t = draw(phases(n_hi=4, torque=(-40.0, 40.0), speed=(-500.0, 500.0), duration=(0.0, 10.0)))
+    header = ["name", "torque_Nm", "speed_rpm", "duration_s"]
+    rows = [[f"p{i}", repr(T[i]), repr(N[i]), repr(t[i])] for i in range(len(T))]
+    mangle = draw(st.sampled_from(["none", "none", "cell", "extra", "short", "header", "delimiter", "empty", "bom", "dup", "load"]))
+    if mangle == "cell":
+        r, c = draw(st.integers(0, len(rows) - 1)), draw(st.integers(1, 3))
+        rows[r][c] = draw(CELL)
+    elif mangle == "extra":
+        rows[draw(st.integers(0, len(rows) - 1))].append("7")
+    elif mangle == "short":
+        rows[draw(st.integers(0, len(rows) - 1))].pop()
+    elif mangle == "header":
+        header[draw(st.integers(1, 3))] = draw(st.sampled_from(["torque", "Torque_Nm", "", "speed", "colour", "torque_Nm"]))
+    elif mangle == "load":
+        header.append("radial_load_N")
+        for r in rows:
+            r.append(draw(CELL))
+    if mangle == "empty":
+        return "", (T, N, t), mangle
+    sep = ";" if mangle == "delimiter" else ","
+    text = "\n".join(sep.join(r) for r in [header] + rows) + "\n"
+    if mangle == "bom":
+        text = "\ufeff" + text
+    if mangle == "dup":
+        text = text + text.split("\n", 1)[1]
+    return text, (T, N, t), mangle
+
+
+@fuzz(200)
+@given(csv_text())
+def test_duty_from_csv(case):
+    text, (T, N, t), mangle = case
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "duty.csv"
+        path.write_text(text, encoding="utf-8")
+        out = call(csfmini.DutyCycle.from_csv, path, allow=DOCUMENTED_WARNINGS)
+        if raised(out):
+            assert mangle not in ("none", "bom", "dup"), f"valid CSV raised {out}:\n{text}"
+            return
+        read = call(csfmini.DutyCycle.read, path, allow=DOCUMENTED_WARNINGS)
+        assert not raised(read) and read.average_torque == out.average_torque
+    assert mangle in ("none", "bom", "dup", "cell", "load", "header"), f"mangled ({mangle}) CSV accepted:\n{text}"
+    assert_finite(out.to_frame().select_dtypes("number"))
+    if mangle in ("none", "bom"):
+        _check_duty(out, {"torque": T, "speed": N, "duration": t})
+    elif mangle == "dup":
+        assert out.n_phases == 2 * len(T)
+
+
+TOML_VALUE = st.one_of(num(-50, 50).map(repr), st.sampled_from(['"3"', "true", "nan", "inf", "1" * 400, "[1, 2]", "{a = 1}", "-0", "1e400"]))
+
+
+@st.composite
+def toml_text(draw):
+    T, N, t = draw(phases(n_hi=3, torque=(-40.0, 40.0), speed=(-500.0, 500.0), duration=(0.0, 10.0)))
+    blocks = [f'[[phases]]\nname = "p{i}"\ntorque = {T[i]!r}\nspeed = {N[i]!r}\nduration = {t[i]!r}\n' for i in range(len(T))]
+    mangle = draw(st.sampled_from(["none", "none", "value", "table", "twice", "deep", "garbage", "momentary", "oscillation", "motion",
+                                   "unknown", "empty"]))
+    head = ""
+    if mangle == "value":
+        i = draw(st.integers(0, len(T) - 1))
+        blocks[i] = blocks[i].replace(f"torque = {T[i]!r}", f"torque = {draw(TOML_VALUE)}")
+    elif mangle == "table":
+        blocks = [b.replace("[[phases]]", "[phases]") for b in blocks[:1]]
+    elif mangle == "twice":
+        blocks[0] += f"torque_Nm = {T[0]!r}\n"
+    elif mangle == "deep":
+        head = "x = " + "[" * 600 + "]" * 600 + "\n"
+    elif mangle == "garbage":
+        blocks[0] = blocks[0][: draw(st.integers(1, len(blocks[0]) - 1))] + draw(st.sampled_from(["=", "[[", '"', "\x00", "]]"]))
+    elif mangle == "momentary":
+        head = f"[momentary]\ntorque = {draw(TOML_VALUE)}\nspeed = 60\nduration = 0.05\n"
+        blocks = [head] + blocks
+        head = ""
+    elif mangle == "oscillation":
+        head = "radial_arm = 0.02\n"
+        blocks = [b + "radial_load = 50.0\n" for b in blocks] + [f"[oscillation]\noscillations_per_minute = 10\nhalf_angle = {draw(TOML_VALUE)}\n"]
+    elif mangle == "motion":
+        return (f"[motion]\nangle_deg = {draw(TOML_VALUE)}\nmove_time = {draw(st.sampled_from(['0.3', '0', '-1', '1e400', 'true']))}\n"
+                "dwell = 0.1\nload_inertia = 0.001\n"), (T, N, t), mangle
+    elif mangle == "unknown":
+        blocks[0] += "colour = 3\n"
+    elif mangle == "empty":
+        return "", (T, N, t), mangle
+    return head + "\n".join(blocks), (T, N, t), mangle
+
+
+@fuzz(200)
+@given(toml_text())
+def test_duty_from_toml(case):
+    text, (T, N, t), mangle = case
+    with tempfile.TemporaryDirectory() as tmp:
+        path = Path(tmp) / "duty.toml"
+        path.write_text(text, encoding="utf-8")
+        out = call(csfmini.DutyCycle.from_toml, path, allow=DOCUMENTED_WARNINGS)
+    if raised(out):
+        assert mangle not in ("none",), f"valid TOML raised {out}:\n{text}"
+        return
+    assert mangle not in ("table", "twice", "deep", "garbage", "empty"), f"bad TOML ({mangle}) accepted:\n{text}"
+    assert_finite(out.to_frame().select_dtypes("number"))
+    if mangle == "none":
+        _check_duty(out, {"torque": T, "speed": N, "duration": t})
+
+
+@fuzz(200)
+@given(data=st.one_of(
+    st.fixed_dictionaries({"phases": st.lists(st.dictionaries(st.sampled_from(["torque", "speed", "duration", "name", "torque_Nm", "x"]),
+                                                               st.one_of(num(-10, 10), st.sampled_from(WRONG_TYPES + EDGE_NUMBERS)),
+                                                               max_size=5), max_size=3)}),
+    st.sampled_from([{}, {"phases": "x"}, {"phases": {}}, {"phases": [1, 2]}, {"motion": 5}, {"phases": [], "motion": {}}, [], None, "x"]),
+))
+def test_duty_from_dict(data):
+    out = call(csfmini.DutyCycle.from_dict, data, allow=DOCUMENTED_WARNINGS)
+    if raised(out) or known(out):
+        return
+    assert isinstance(data, dict)
+    assert_finite(out.to_frame().select_dtypes("number"))
+    assert math.isfinite(out.average_torque) and out.cycle_time > 0
+
+
+@fuzz(200)
+@given(records=st.one_of(
+    st.lists(st.dictionaries(st.sampled_from(["torque", "speed", "duration", "torque_Nm", "speed_rpm", "duration_s", "name",
+                                              "radial_load", "radial_load_N", "axial_load", "acceleration"]),
+                             st.one_of(num(-100, 100), st.sampled_from(WRONG_TYPES + EDGE_NUMBERS)), max_size=6), max_size=4),
+    st.sampled_from([None, 5, "abc", [1, 2], [[1, 2]], {"torque": 1}, [None], (x for x in [])]),
+))
+def test_duty_from_records(records):
+    out = call(csfmini.DutyCycle.from_records, records, allow=DOCUMENTED_WARNINGS)
+    if raised(out) or known(out):
+        return
+    for r in records:
+        for k in ("torque", "speed", "duration", "torque_Nm", "speed_rpm", "duration_s"):
+            if k in r:
+                assert not _contains_refusable(r[k], "1") or fuzz_strategies.known_accept(None, r[k]), f"accepted {k}={r[k]!r}"
+    assert math.isfinite(out.average_torque) and math.isfinite(out.average_output_speed)
+    assert_finite(out.to_frame().select_dtypes("number"))
+
+
+@fuzz(150)
+@given(frame=st.one_of(
+    st.builds(lambda T, N, t: pd.DataFrame({"torque_Nm": T, "speed_rpm": N, "duration_s": t}),
+              *[st.lists(st.one_of(num(-10, 10), st.sampled_from(EDGE_NUMBERS + ["x", None, True])), min_size=2, max_size=2)] * 3),
+    st.sampled_from([pd.DataFrame(), pd.DataFrame({"torque": [1.0]}), pd.DataFrame({"torque_Nm": ["a"], "speed_rpm": [1], "duration_s": [1]}),
+                     pd.DataFrame({"torque_Nm": [1.0], "speed_rpm": [10.0], "duration_s": [1.0], "torque": [2.0]}), None, [1, 2], {"a": 1}]),
+))
+def test_duty_from_frame(frame):
+    out = call(csfmini.DutyCycle.from_frame, frame, allow=DOCUMENTED_WARNINGS)
+    if raised(out) or known(out):
+        return
+    assert isinstance(frame, pd.DataFrame)
+    for c in ("torque_Nm", "speed_rpm", "duration_s"):
+        for v in frame[c]:
+            assert not _contains_refusable(v, "1") and v is not None, f"from_frame accepted {c}={v!r}"
+    assert math.isfinite(out.average_torque)
