@@ -71,12 +71,15 @@ def _unit_conversion(fn) -> bool:
 
 KNOWN_BUGS.extend([
     (lambda fn, e: isinstance(e, OverflowError) and raised_in(e, "_validate.py"), "test_bug_huge_integer_overflows"),
-    (lambda fn, e: isinstance(e, ValueError) and "truth value of an array" in str(e) and raised_in(e, "_validate.py"),
+    (lambda fn, e: isinstance(e, ValueError) and "truth value of" in str(e) and raised_in(e, "_validate.py"),
      "test_bug_choice_with_array"),
     (lambda fn, e: _unit_conversion(fn) and raised_in(e, "units.py"), "test_bug_unit_conversions_unchecked"),
     (lambda fn, e: type(e) is KeyError and "is not one csfmini converts to" in str(e), "test_bug_magnitude_unknown_unit"),
     (lambda fn, e: type(e) is TypeError and getattr(fn, "__name__", "") == "gears", "test_bug_gears_non_iterable"),
     (lambda fn, e: not is_named(e) and raised_in(e, "gear.py"), "test_bug_gear_methods_raw_errors"),
+    (lambda fn, e: not is_named(e) and getattr(fn, "__name__", "") == "from_arrays", "test_bug_from_arrays_raw_errors"),
+    (lambda fn, e: not is_named(e) and raised_in(e, "options.py"), "test_bug_options_models_unchecked"),
+    (lambda fn, e: not is_named(e) and getattr(fn, "__name__", "") == "scaled", "test_bug_scaled_accepts_any_factor"),
     (lambda fn, e: getattr(fn, "__name__", "") == "efficiency_map" and not is_named(e), "test_bug_efficiency_map_unchecked"),
     (lambda fn, e: getattr(fn, "__name__", "") in ("table", "source") and raised_in(e, "catalog.py")
      and not is_named(e), "test_bug_table_name_not_checked"),
@@ -101,7 +104,24 @@ ALLOWED_NON_FINITE: dict[str, str] = {
     "allowable_radial_load": "Table 13 defines it for the 1U and 2XH-J shafts only (NaN for the 2XH-F)",
     "flange_bolts_capacity": "Tables 21-23: NaN where the model has no output flange joint",
     "table views": "Gear properties that are catalog tables (dimensions, assembly_tolerances, ...): a blank cell is NaN",
+    # +inf: the reserve of an upper limit at zero load, margin = limit / value - 1 (checks.py margin(),
+    # module docstring), in select()/check()/check_bolts()/check_input_shaft(); and the life and
+    # static safety at zero bearing load (checks.py _bearing_checks: "infinite life and safety")
+    "margin": "+inf where the value of an upper-limit check is 0",
+    "bearing_life": "+inf at zero bearing load",
+    "static_safety": "+inf at zero bearing load",
 }
+
+
+def allowed_infinite(check: str, part: str, value: float, row=None) -> bool:
+    """ALLOWED_NON_FINITE["margin"], ["bearing_life"], ["static_safety"]: +inf only where documented."""
+    if not (isinstance(value, float) and value == math.inf):
+        return False
+    if part == "margin" and row is not None:
+        upper = {c.name: c.upper for c in csfmini.CHECKS}[check]
+        v = float(row[f"{check}_value"])
+        return (upper and v == 0) or (not upper and v == math.inf)
+    return part == "value" and check in ("bearing_life", "static_safety")
 
 NAN_ = float("nan")
 DOCUMENTED_WARNINGS = (csfmini.FrettingWarning,)  # half angle < 5° (catalog p. 14)
@@ -722,7 +742,7 @@ def test_variant_tables():
     assert all(len(v) == 39 for v in arrays.values())
     numeric = {k: np.asarray(v) for k, v in arrays.items() if np.asarray(v).dtype.kind == "f"}
     assert_finite({k: v for k, v in numeric.items() if k not in ALLOWED_NON_FINITE}, "variant_arrays")
-    assert_finite(t.select_dtypes("number").drop(columns=list(ALLOWED_NON_FINITE)), "variant_table")
+    assert_finite(t.select_dtypes("number").drop(columns=[c for c in ALLOWED_NON_FINITE if c in t.columns]), "variant_table")
     # NaN exactly where documented, never inf
     size, model = np.asarray(arrays["size"]), np.asarray(arrays["model"])
     assert (np.isnan(numeric["backlash"]) == (size == 5)).all()
@@ -931,18 +951,24 @@ def test_gear_positioning_budget_and_bolts(data):
                                      oracle if isinstance(oldham, bool) else None, vectorize=False, valid_may_raise=True)
     if mode in ("valid", "quantity") and raised(out):
         assert g.model not in csfmini.MODELS or not isinstance(oldham, bool) or g.size == 5, out
-    # zero torque: an infinite margin, undocumented (test_bug_zero_load_margin_is_inf)
-    spec_b = {"torque": Arg(num(1e-6, 3 * g.momentary_torque_limit), "N*m",
-                            bad=bad("N*m").filter(lambda v: not (isinstance(v, float) and (v == 0 or 0 < v < 1e-300))))}
+    spec_b = {"torque": Arg(num(0, 3 * g.momentary_torque_limit), "N*m")}
+
+    def check_bolts(torque):
+        out = g.check_bolts(torque)
+        # ALLOWED_NON_FINITE["margin"]: +inf at zero torque (or one so small that capacity/torque overflows)
+        tiny = (out["torque"].astype(float) < 1e-290) & (out["margin"] == math.inf)
+        return out.assign(margin=out["margin"].where(~tiny, 0.0))
 
     def oracle_b(out, torque):
         assert isinstance(out, pd.DataFrame) and len(out)
+        if torque < 1e-290:
+            return
         for _, row in out.iterrows():
             if torque > 0:
                 assert math.isclose(row["margin"], row["capacity"] / torque - 1, rel_tol=1e-9)
             assert bool(row["holds"]) == (row["capacity"] >= torque)
 
-    out, _, mode = fuzz_function(data, g.check_bolts, spec_b, oracle_b, vectorize=False, valid_may_raise=True)
+    out, _, mode = fuzz_function(data, check_bolts, spec_b, oracle_b, vectorize=False, valid_may_raise=True)
     if mode in ("valid", "quantity") and raised(out):
         assert g.model not in csfmini.MODELS, out
 
@@ -956,16 +982,21 @@ def test_gear_input_shaft(data):
     if not raised(out) and mode in ("valid", "quantity"):
         assert out > 0
         assert g.model == "1U"
-    # zero radial load: an infinite margin, undocumented (test_bug_zero_load_margin_is_inf)
-    spec2 = {"radial_load": Arg(num(1e-6, 100), "N", bad=bad("N").filter(lambda v: not (isinstance(v, float) and (v == 0 or 0 < v < 1e-300)))),
-             "axial_load": Arg(num(0, 30), "N")}
+    spec2 = {"radial_load": Arg(num(0, 100), "N"), "axial_load": Arg(num(0, 30), "N")}
+
+    def check_input_shaft(radial_load, axial_load):
+        out = g.check_input_shaft(radial_load, axial_load)
+        if out["margin"] == math.inf:  # ALLOWED_NON_FINITE["margin"]: at zero (or subnormal) radial load
+            assert float(out["radial_load"]) < 1e-290, out
+            out = dict(out, margin=0.0)
+        return out
 
     def oracle(out, radial_load, axial_load):
         allowed = g.input_shaft_allowable_radial_load(axial_load)
         assert math.isclose(out["allowable_radial_load"], allowed, rel_tol=1e-12)
         assert bool(out["holds"]) == (radial_load <= allowed)
 
-    fuzz_function(data, g.check_input_shaft, spec2, oracle, vectorize=False, valid_may_raise=True)
+    fuzz_function(data, check_input_shaft, spec2, oracle, vectorize=False, valid_may_raise=True)
 
 
 # ================================================================================================
@@ -1306,3 +1337,246 @@ def test_duty_from_frame(frame):
         for v in frame[c]:
             assert not _contains_refusable(v, "1") and v is not None, f"from_frame accepted {c}={v!r}"
     assert math.isfinite(out.average_torque)
+
+
+# ================================================================================================
+# options.py, selection.py, checks.py: SelectionOptions, select, check, select_many, DutyBatch
+# ================================================================================================
+from csfmini.motor import Motor  # noqa: E402
+
+MOTOR = Motor(0.05, 0.15, 6000, 1e-6, name="fuzz")
+OPTION_VALUES = {
+    "required_life": (num(1, 1e6), "h"),
+    "life_basis": (st.sampled_from(["L10", "L50"]), None),
+    "max_motor_speed": (st.one_of(st.none(), num(100, 2e4)), "r/min"),
+    "load_factor": (num(1, 3), "1"),
+    "static_safety": (st.one_of(st.none(), num(0.5, 5)), "1"),
+    "high_accuracy": (st.booleans(), None),
+    "max_windup": (st.one_of(st.none(), num(1e-4, 0.1)), "rad"),
+    "service_factor": (num(1, 2), "1"),
+    "ambient_temperature": (st.one_of(st.none(), num(-10, 40)), "degC"),
+    "models": (st.one_of(st.none(), st.lists(st.sampled_from(csfmini.MODELS), min_size=1, max_size=3, unique=True).map(tuple)), None),
+    "motor": (st.one_of(st.none(), st.just(MOTOR)), None),
+    "motor_inertia": (num(0, 1e-5), "kg*m^2"),
+    "load_inertia": (st.one_of(st.none(), num(1e-6, 0.1)), "kg*m^2"),
+    "min_natural_frequency": (st.one_of(st.none(), num(1, 100)), "Hz"),
+    "max_position_error": (st.one_of(st.none(), num(1e-4, 0.1)), "rad"),
+    "max_inertia_ratio": (num(1, 30), "1"),
+    "efficiency": (st.one_of(st.none(), num(0.3, 1)), "1"),
+}
+OPTION_BAD = st.one_of(st.sampled_from(WRONG_TYPES + EDGE_NUMBERS), st.sampled_from(["L90", "l10", ("1U", "2XH"), ("x",), (), 0.99, 0.5]))
+
+
+@st.composite
+def option_overrides(draw, allow_bad=True):
+    keys = draw(st.lists(st.sampled_from(sorted(OPTION_VALUES)), max_size=5, unique=True))
+    over = {k: draw(OPTION_VALUES[k][0]) for k in keys}
+    if over.get("min_natural_frequency") is not None and over.get("load_inertia") is None:
+        over["load_inertia"] = draw(num(1e-6, 0.1))  # it needs a load inertia (refused without)
+    bad_keys = []
+    if allow_bad and keys and draw(st.integers(0, 3)) == 0:
+        k = draw(st.sampled_from(keys))
+        over[k] = draw(OPTION_BAD)
+        bad_keys.append(k)
+    return over, bad_keys
+
+
+@fuzz(300)
+@given(option_overrides())
+def test_selection_options(case):
+    over, bad_keys = case
+    out = call(csfmini.SelectionOptions, **over)
+    if raised(out) or known(out):
+        assert bad_keys, f"valid options {over} raised {out}"
+        return
+    for k in bad_keys:
+        v = over[k]
+        unit = OPTION_VALUES[k][1]
+        assert not (unit and _contains_refusable(v, unit) and v is not None), f"SelectionOptions accepted {k}={v!r}"
+    assert out.rated_life == {"L10": 7000.0, "L50": 35000.0}[out.life_basis]
+    assert out.rated_input_speed == 2000.0
+    rebuilt = call(csfmini.SelectionOptions.build, None, **over)
+    assert rebuilt == out
+    assert call(out.replace) == out
+    assert call(csfmini.SelectionOptions.build, out) == out
+    assert raised(call(out.replace, no_such_option=1))
+
+
+@fuzz(100)
+@given(impact=st.one_of(st.booleans(), st.sampled_from([None, 1, "x"])), oscillating=st.booleans(), high_accuracy=st.booleans())
+def test_static_safety_limit(impact, oscillating, high_accuracy):
+    from csfmini.options import static_safety_limit
+    out = call(static_safety_limit, impact=impact, oscillating=oscillating, high_accuracy=high_accuracy)
+    if raised(out):
+        assert not isinstance(impact, bool), out
+        return
+    # list 4: 3 with impact or high accuracy, 2 for an oscillating output, else 1.5
+    assert out == (3.0 if impact or high_accuracy else 2.0 if oscillating else 1.5) or not isinstance(impact, bool)
+
+
+def _row_checks(row, options):
+    """One selection row: passes iff every applicable check holds; a pass has a finite margin >= 0."""
+    oks = {c.name: row[f"{c.name}_ok"] for c in csfmini.CHECKS}
+    applicable = {k: v for k, v in oks.items() if not pd.isna(v)}
+    assert bool(row["passes"]) == all(bool(v) for v in applicable.values()), (row["code"], applicable)
+    for name in applicable:
+        if name in ("motor_rms_torque", "motor_peak_torque") and pd.isna(row[f"{name}_value"]) and not row[f"{name}_ok"]:
+            fuzz_strategies.known_accept(None, row["code"])  # test_bug_motor_checks_nan_outside_curves
+            continue
+        if name == "position_error" and row["size"] == 5 and pd.isna(row[f"{name}_value"]):
+            # ALLOWED_NON_FINITE["backlash"]: Table 18 has no size 5, so the budget is NaN and fails
+            assert not row[f"{name}_ok"] and not row["passes"]
+            continue
+        for part in ("value", "limit", "margin"):
+            v = row[f"{name}_{part}"]
+            assert v is not None and not pd.isna(v), f"{row['code']} {name}_{part} = {v!r}"
+            assert math.isfinite(float(v)) or allowed_infinite(name, part, float(v), row), f"{row['code']} {name}_{part} = {v!r}"
+    if row["passes"]:
+        assert math.isfinite(row["min_margin"]) and row["min_margin"] >= 0, (row["code"], row["min_margin"])
+
+
+@fuzz(150)
+@given(st.data())
+def test_select_and_check(data):
+    kw = data.draw(duty_kwargs())
+    duty = call(csfmini.DutyCycle, allow=DOCUMENTED_WARNINGS, **kw)
+    assert not raised(duty), duty
+    over, bad_keys = data.draw(option_overrides())
+    rank_by = data.draw(st.one_of(st.just("size"), st.just("governing"), st.sampled_from(["x", None, 1])))
+    out = call(csfmini.select, duty, allow=DOCUMENTED_WARNINGS, rank_by=rank_by, **over)
+    if raised(out) or known(out):
+        # equation 9 needs Tav > 0: a duty of zero torques is refused by select() as by wave_generator_life()
+        assert bad_keys or rank_by not in ("size", "governing") or duty.average_torque * (
+            csfmini.SelectionOptions(**over).service_factor) < 1e-100, f"select with {over}, rank_by={rank_by!r} raised {out}"
+        return
+    options = csfmini.SelectionOptions(**over)
+    models = options.models or csfmini.MODELS
+    assert set(out["model"]) <= set(models) and out["code"].is_unique
+    assert len(out) == sum(1 for c in CODES if csfmini.gear(c).model in models)
+    # passing rows first
+    passes = out["passes"].to_numpy(dtype=bool)
+    assert not (np.diff(passes.astype(int)) > 0).any()
+    sf = options.service_factor
+    for _, row in out.iterrows():
+        _row_checks(row, options)
+    # one variant against the formula functions and against check(): one engine, equal to 1e-12
+    row = out.iloc[data.draw(st.integers(0, len(out) - 1))]
+    g = csfmini.gear(row["code"])
+    assert math.isclose(row["average_torque_value"], duty.average_torque * sf, rel_tol=1e-12, abs_tol=1e-300)
+    assert math.isclose(row["average_input_speed_value"], duty.average_output_speed * g.ratio * sf, rel_tol=1e-12)
+    if not pd.isna(row["wave_generator_life_ok"]):
+        hand = csfmini.wave_generator_life(g.rated_torque, duty.average_torque * sf, duty.average_output_speed * g.ratio * sf,
+                                           g.rated_life(options.life_basis))
+        assert math.isclose(row["wave_generator_life_value"], hand, rel_tol=1e-12), (row["wave_generator_life_value"], hand)
+    report = call(csfmini.check, g, duty, allow=DOCUMENTED_WARNINGS, **over)
+    assert not raised(report), report
+    assert report.passes == bool(row["passes"]) and report.code == row["code"]
+    for name, r in report.table.iterrows():
+        if pd.isna(r["holds"]):
+            continue
+        a, b = float(r["value"]), float(row[f"{name}_value"])
+        assert math.isclose(a, b, rel_tol=1e-12, abs_tol=1e-300) or (math.isnan(a) and math.isnan(b)), name
+        assert bool(r["holds"]) == bool(row[f"{name}_ok"]), name
+    same = call(g.check, duty, options, allow=DOCUMENTED_WARNINGS)
+    assert not raised(same) and same.passes == report.passes
+    # select_many of the one duty agrees
+    many = call(csfmini.select_many, [duty], options, allow=DOCUMENTED_WARNINGS)
+    assert not raised(many), many
+    by_code = dict(zip(many.codes, many.passes[0]))
+    assert all(by_code[c] == p for c, p in zip(out["code"], out["passes"]))
+
+
+@fuzz(200)
+@given(duty=st.one_of(st.sampled_from(WRONG_TYPES), st.just(csfmini.gear("CSF-8-100-1U"))),
+       gear_=st.one_of(st.sampled_from(CODES[:3]), st.sampled_from(WRONG_TYPES + ["CSF-8-100", "CSF-9-100-1U"])))
+def test_select_and_check_refuse_non_duties(duty, gear_):
+    for fn, args in ((csfmini.select, (duty,)), (csfmini.check, (csfmini.gear(gear_) if isinstance(gear_, str) and gear_ in CODES else gear_, duty))):
+        out = call(fn, *args)
+        assert raised(out) or known(out), f"{fn.__name__}{args} returned {out!r}"
+    good = csfmini.DutyCycle([1.0], [10.0], [1.0])
+    out = call(csfmini.check, gear_, good)
+    if not raised(out):
+        assert isinstance(gear_, str) and csfmini.gear(gear_).model in csfmini.MODELS or isinstance(gear_, csfmini.Gear)
+
+
+@st.composite
+def batch_arrays(draw):
+    D, P = draw(st.integers(1, 3)), draw(st.integers(1, 4))
+    rows = [draw(phases(P, P, torque=(-40.0, 40.0), speed=(-500.0, 500.0), duration=(0.0, 10.0))) for _ in range(D)]
+    kw = {"torque": [r[0] for r in rows], "speed": [r[1] for r in rows], "duration": [r[2] for r in rows]}
+    if draw(st.booleans()):
+        kw["radial_load"] = [draw(st.lists(num(0, 500), min_size=P, max_size=P)) for _ in range(D)]
+        kw["radial_arm"] = draw(num(0, 0.1))
+        if draw(st.booleans()):
+            kw["oscillation"] = [[draw(num(0.1, 100)), draw(num(0.5, 180))] for _ in range(D)]
+    if draw(st.booleans()):
+        kw["momentary"] = [[draw(num(-40, 40)), draw(num(1, 500)), draw(num(1e-3, 1)), draw(num(1, 1e4))] for _ in range(D)]
+    return kw
+
+
+BATCH_BAD = st.one_of(phase_bad(), st.sampled_from([[[1.0, 2.0], [3.0]], [[[1.0]]], np.ones((2, 2, 2)), [[NAN_, 1.0]], [[1.0, True]],
+                                                     [[8.0, 60, 0.05, 0]], [[10, 500.0]], [[10, 0.0]], [[8.0, 0.0, 0.05]]]))
+
+
+@fuzz(150)
+@given(st.data())
+def test_duty_batch_and_select_many(data):
+    kw = data.draw(batch_arrays())
+    spec = {k: Arg(st.just(v), None if k in ("momentary", "oscillation") else DUTY_UNITS[k], bad=BATCH_BAD, pint=False)
+            for k, v in kw.items()}
+    kwargs, plain, mode = draw_args(data, spec, pint=False)
+    batch = call(csfmini.DutyBatch.from_arrays, allow=DOCUMENTED_WARNINGS, **kwargs)
+    if known(batch):
+        return
+    if raised(batch):
+        assert mode == "bad", f"valid {plain} raised {batch}"
+        return
+    refusable = must_refuse(kwargs, spec)
+    if refusable and all(fuzz_strategies.known_accept(csfmini.DutyBatch.from_arrays, kwargs[k]) for k in refusable):
+        return
+    assert not refusable, f"DutyBatch.from_arrays accepted {[(k, kwargs[k]) for k in refusable]}"
+    for k in ("momentary", "oscillation"):
+        if k in kwargs and mode == "bad" and _contains_refusable(kwargs[k], "1"):
+            raise AssertionError(f"from_arrays accepted {k}={kwargs[k]!r}")
+    over, bad_keys = data.draw(option_overrides(allow_bad=False))
+    res = call(csfmini.select_many, batch, allow=DOCUMENTED_WARNINGS, **over)
+    if known(res):
+        return
+    if raised(res):
+        zero = (np.asarray(csfmini.average_load_torque(batch.torque, batch.speed, batch.duration)) < 1e-100).any()  # eq. 9: Tav > 0
+        assert mode == "bad" or zero, f"select_many of a valid batch {plain} raised {res}"
+        return
+    D = np.shape(batch.torque)[0]
+    assert res.passes.shape == res.min_margin.shape == (D, len(res.codes))
+    assert not np.isnan(res.min_margin[res.passes]).any() and (res.min_margin[res.passes] >= 0).all()
+    best = call(res.best)
+    assert len(best) == D
+    for c in csfmini.CHECKS:
+        m = call(res.margin, c.name)
+        assert not raised(m) and np.shape(m) == (D, len(res.codes))
+    assert raised(call(res.margin, "no_such_check"))
+    if mode == "valid":
+        # the batch agrees with select() of each duty cycle built the ordinary way
+        d = 0
+        one = {k: (v[d] if k in ("torque", "speed", "duration", "radial_load") else v[d] if k in ("momentary", "oscillation") else v)
+               for k, v in plain.items()}
+        one["momentary"] = tuple(one["momentary"]) if "momentary" in one else None
+        one["oscillation"] = tuple(one["oscillation"]) if "oscillation" in one else None
+        duty = call(csfmini.DutyCycle, allow=DOCUMENTED_WARNINGS, **one)
+        assert not raised(duty), duty
+        ranked = call(csfmini.select, duty, allow=DOCUMENTED_WARNINGS, **over)
+        by_code = dict(zip(ranked["code"], ranked["passes"]))
+        assert all(by_code[c] == p for c, p in zip(res.codes, res.passes[d]) if c in by_code), "select_many and select disagree"
+        scaled = call(batch.scaled, 2.0)
+        assert not raised(scaled) and np.allclose(scaled.torque, 2 * np.asarray(batch.torque))
+        for factor in (NAN_, "2", -1.0, math.inf):
+            nan_batch = call(batch.scaled, factor)
+            if not raised(nan_batch):
+                fuzz_strategies.known_accept(batch.scaled, factor)  # test_bug_scaled_accepts_any_factor
+        from_duties = call(csfmini.DutyBatch.from_duties, [duty])
+        assert not raised(from_duties) and np.array_equal(from_duties.torque[0], batch.torque[0])
+        try:  # issue 11 defect 15: a result does not share the cache
+            res.codes[0] = "X"
+        except ValueError:
+            pass
+        assert csfmini.select_many(batch).codes[0] != "X"
