@@ -80,6 +80,7 @@ KNOWN_BUGS.extend([
     (lambda fn, e: not is_named(e) and getattr(fn, "__name__", "") == "from_arrays", "test_bug_from_arrays_raw_errors"),
     (lambda fn, e: not is_named(e) and raised_in(e, "options.py"), "test_bug_options_models_unchecked"),
     (lambda fn, e: not is_named(e) and getattr(fn, "__name__", "") == "scaled", "test_bug_scaled_accepts_any_factor"),
+    (lambda fn, e: not is_named(e) and getattr(fn, "__name__", "") == "blocks", "test_bug_blocks_unchecked"),
     (lambda fn, e: getattr(fn, "__name__", "") == "efficiency_map" and not is_named(e), "test_bug_efficiency_map_unchecked"),
     (lambda fn, e: getattr(fn, "__name__", "") in ("table", "source") and raised_in(e, "catalog.py")
      and not is_named(e), "test_bug_table_name_not_checked"),
@@ -1579,4 +1580,195 @@ def test_duty_batch_and_select_many(data):
             res.codes[0] = "X"
         except ValueError:
             pass
-        assert csfmini.select_many(batch).codes[0] != "X"
+        assert call(csfmini.select_many, batch, allow=DOCUMENTED_WARNINGS).codes[0] != "X"
+
+
+@fuzz(50)
+@given(models=st.one_of(st.none(), st.lists(st.sampled_from(csfmini.MODELS), min_size=1, max_size=3, unique=True).map(tuple),
+                        st.sampled_from([("x",), ("1U", "1U"), ()])))
+def test_variant_subset_and_evaluate(models):
+    from csfmini.checks import evaluate, variant_subset
+    spec = call(variant_subset, models)
+    if raised(spec):
+        return
+    n = len(spec["code"])
+    assert n == sum(1 for c in CODES if models is None or csfmini.gear(c).model in models)
+    batch = csfmini.DutyBatch.from_arrays([[1.0, 0.5]], [[30.0, 0.0]], [[1.0, 1.0]])
+    out = call(evaluate, batch, spec, csfmini.SelectionOptions())
+    assert not raised(out)
+    for name, (value, limit, applicable) in out.items():
+        app = np.broadcast_to(applicable, np.broadcast_shapes(np.shape(value), np.shape(limit), np.shape(applicable)))
+        v = np.broadcast_to(value, app.shape)[app]
+        assert np.isfinite(v).all() or name in ("position_error",), (name, v)
+
+
+# ================================================================================================
+# efficiency.py: the curve functions (estimated data, source "estimate")
+# ================================================================================================
+from csfmini import efficiency as eff  # noqa: E402
+
+VARIANT = st.sampled_from(sorted({(g.size, g.ratio) for g in csfmini.gears()}))
+
+
+def _variant_spec(extra):
+    return {"size": Arg(st.just(0), None), "ratio": Arg(st.just(0), None), **extra}
+
+
+@fuzz(200)
+@given(st.data())
+def test_efficiency_curves(data):
+    size, ratio = data.draw(VARIANT)
+    Tr = csfmini.gear(f"CSF-{size}-{ratio}").rated_torque
+    bad_variant = data.draw(st.sampled_from([None, None, None, (8, 80), (6, 50), ("8", 50), (8.0, 50), (True, 30)]))
+    if bad_variant:
+        size, ratio = bad_variant
+    speed, temp = Arg(num(*SPEED_RANGE), "r/min"), Arg(num(*TEMPERATURE_RANGE), "degC")
+
+    def curve(fn, **spec):
+        def wrapped(**kw):
+            return fn(size, ratio, **kw)
+        wrapped.__name__ = wrapped.__qualname__ = fn.__name__
+        return fuzz_function(data, wrapped, spec, None, vectorize=False, valid_may_raise=bad_variant is not None)
+
+    out, plain, mode = curve(eff.efficiency_at_rated_torque, input_speed=speed, ambient_temperature=temp)
+    if mode in ("valid", "quantity") and not raised(out):
+        assert 0 < out.value <= 1 and 0 <= out.uncertainty < 1 and out.source
+    out, plain, mode = curve(eff.no_load_running_torque, input_speed=speed, ambient_temperature=temp)
+    if mode in ("valid", "quantity") and not raised(out):
+        assert out.value > 0
+    load = Arg(st.one_of(num(0.1 * Tr, 3 * Tr), num(-3 * Tr, -0.1 * Tr)), "N*m")
+    out, plain, mode = curve(eff.load_efficiency, input_speed=speed, ambient_temperature=temp, load_torque=load)
+    if mode in ("valid", "quantity") and not raised(out):
+        at_rated = eff.efficiency_at_rated_torque(size, ratio, plain["input_speed"], plain["ambient_temperature"]).value
+        assert 0 < out.value <= at_rated * (1 + 1e-12)
+    out, plain, mode = curve(eff.input_torque, output_torque=load, input_speed=speed, ambient_temperature=temp)
+    if mode in ("valid", "quantity") and not raised(out):
+        assert out >= abs(plain["output_torque"]) / ratio * (1 - 1e-12)
+        pess = eff.input_torque(size, ratio, plain["output_torque"], plain["input_speed"], plain["ambient_temperature"], pessimistic=True)
+        assert pess >= out * (1 - 1e-12)  # the band's pessimistic end needs more input torque
+    curve(eff.input_power, output_torque=load, input_speed=speed, ambient_temperature=temp)
+    out, plain, mode = curve(eff.power_loss, output_torque=load, input_speed=speed, ambient_temperature=temp)
+    if mode in ("valid", "quantity") and not raised(out):
+        assert out >= 0
+
+
+@fuzz(200)
+@given(st.data())
+def test_compensation_coefficient(data):
+    spec = {"torque_ratio": Arg(st.one_of(num(0.1, 1), num(1, 10)), "1")}
+
+    def oracle(out, torque_ratio):
+        assert 0 < out.value <= 1
+        if torque_ratio >= 1:
+            assert out.value == 1.0
+    fuzz_function(data, eff.compensation_coefficient, spec, oracle, vectorize=False)
+
+
+def test_curve_ranges_and_set():
+    r = eff.curve_ranges()
+    assert r["input_speed"] == SPEED_RANGE and r["ambient_temperature"] == TEMPERATURE_RANGE
+    cs = eff.curve_set()
+    assert cs.efficiency_source()
+    v = cs.variant(8, 100)
+    assert isinstance(v, int)
+    assert raised(call(cs.variant, 8, 80)) and raised(call(cs.variant, "8", 100))
+    for fam in (cs.efficiency_family(v), cs.no_load_family(v)):
+        lo, hi = fam.parameter_range
+        assert lo == SPEED_RANGE[0] and hi == SPEED_RANGE[1]
+    assert raised(call(eff.curve_ranges, "/no/such/folder"))
+
+
+# ================================================================================================
+# curves.py: Curve, CurveFamily and the curve files
+# ================================================================================================
+from csfmini import curves  # noqa: E402
+
+
+@fuzz(200)
+@given(xs=st.lists(num(-100, 100), min_size=0, max_size=6), ys=st.lists(num(-100, 100), min_size=0, max_size=6),
+       xscale=st.sampled_from(["linear", "log", "x"]), yscale=st.sampled_from(["linear", "log"]),
+       method=st.sampled_from(["pchip", "linear", "cubic"]), extrapolate=st.sampled_from(["raise", "clip", "linear", "no"]),
+       probe=st.one_of(num(-200, 200), st.sampled_from(EDGE_NUMBERS + WRONG_TYPES[:8])),
+       corrupt=st.sampled_from([None, None, NAN_, math.inf, "a", None]))
+def test_curve(xs, ys, xscale, yscale, method, extrapolate, probe, corrupt):
+    if corrupt is not None and xs:
+        xs = xs[:-1] + [corrupt]
+    c = call(curves.Curve, xs, ys, xscale=xscale, yscale=yscale, method=method, extrapolate=extrapolate)
+    if raised(c) or known(c):
+        return
+    x, y = np.asarray(xs, float), np.asarray(ys, float)
+    assert len(x) == len(y) >= 2 and len(set(xs)) == len(xs) and np.isfinite(x).all() and np.isfinite(y).all()
+    assert xscale in ("linear", "log") and method in ("pchip", "linear") and extrapolate in ("raise", "clip", "linear")
+    if xscale == "log":
+        assert (x > 0).all()
+    if yscale == "log":
+        assert (y > 0).all()
+    lo, hi = c.domain
+    assert (lo, hi) == (x.min(), x.max())
+    out = call(c, probe)
+    if raised(out) or known(out):
+        return
+    assert not _contains_refusable(probe, "1") or fuzz_strategies.known_accept(c, probe), f"Curve accepted {probe!r}"
+    assert_finite(out)
+    p = float(probe)
+    inside = lo <= p <= hi
+    assert inside or extrapolate != "raise", f"extrapolated silently at {p} outside [{lo}, {hi}]"
+    order = np.argsort(x)
+    if inside:  # at the knots it returns the points; PCHIP and linear stay within the neighbouring values
+        k = np.searchsorted(x[order], p)
+        neighbours = y[order][max(k - 1, 0): k + 1]
+        assert neighbours.min() - 1e-9 * (1 + abs(neighbours).max()) <= out <= neighbours.max() + 1e-9 * (1 + abs(neighbours).max())
+    for xi, yi in zip(x, y):
+        assert math.isclose(c(xi), yi, rel_tol=1e-9, abs_tol=1e-9)
+    if extrapolate == "clip" and not inside:
+        assert math.isclose(out, y[order][0] if p < lo else y[order][-1], rel_tol=1e-9, abs_tol=1e-12)
+
+
+@fuzz(150)
+@given(params=st.lists(num(100, 4000), min_size=0, max_size=4, unique=True), scale=st.sampled_from(["linear", "log", "x"]),
+       p=st.one_of(num(0, 5000), st.sampled_from(EDGE_NUMBERS + ["1", None])), x=st.one_of(num(-20, 50), st.sampled_from([NAN_, "a"])))
+def test_curve_family(params, scale, p, x):
+    members = [curves.Curve([-10.0, 40.0], [60.0 + i, 70.0 + i]) for i in range(len(params))]
+    fam = call(curves.CurveFamily, params, members, scale=scale)
+    if raised(fam):
+        return
+    assert len(params) >= 1 and scale in ("linear", "log")
+    lo, hi = fam.parameter_range
+    out = call(fam, p, x)
+    if raised(out) or known(out):
+        return
+    assert not _contains_refusable(p, "1") and not _contains_refusable(x, "1"), (p, x)
+    assert lo <= float(p) <= hi and -10 <= float(x) <= 40, f"extrapolated silently at {p}, {x}"
+    assert_finite(out)
+    assert 60 - 1e-9 <= out <= 70 + len(params)
+
+
+@fuzz(100)
+@given(name=st.one_of(st.sampled_from(curves.CURVE_NAMES), text, st.sampled_from(WRONG_TYPES)),
+       data_dir=st.one_of(st.none(), st.sampled_from(["/no/such/dir", "", 5, "/work"])))
+def test_curve_files(name, data_dir):
+    out = call(curves.curve_data, name, data_dir)
+    if raised(out) or known(out):
+        return
+    # data_dir: None, or an existing folder (a file it lacks is the shipped estimate's, labelled "estimate")
+    assert isinstance(name, str) and name in curves.CURVE_NAMES and (data_dir is None or Path(data_dir).is_dir())
+    assert_finite(out.select_dtypes("number"))
+    f = call(curves.read_curve, name, data_dir)
+    assert not raised(f) and len(f.sha256) == 64 and f.frame.equals(out)
+    assert call(curves.curve_dir, data_dir).is_dir()
+    out.iloc[0, 0] = -1  # a fresh copy
+    assert not curves.curve_data(name).iloc[0].equals(out.iloc[0])
+
+
+@fuzz(100)
+@given(n=st.one_of(st.integers(0, 3 * curves.BLOCK), st.sampled_from([-1, 1.5, "3", None, True, NAN_])))
+def test_blocks(n):
+    out = call(curves.blocks, n)
+    if raised(out):
+        return
+    if isinstance(n, bool) or isinstance(n, int) and n < 0:
+        fuzz_strategies.known_accept(curves.blocks, n)  # test_bug_blocks_unchecked
+        return
+    assert isinstance(n, int) and not isinstance(n, bool) and n >= 0, f"blocks({n!r}) returned {out}"
+    covered = [i for s in out for i in range(s.start, s.stop)]
+    assert covered == list(range(n)) and all(s.stop - s.start <= curves.BLOCK for s in out)
