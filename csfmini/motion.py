@@ -466,13 +466,13 @@ class MotionProfile:
         >>> fig = MotionProfile.point_to_point(1.0, 0.3).plot()
         >>> len(fig.axes)
         3
-        >>> import matplotlib.pyplot as plt; plt.close(fig)
         """
-        import matplotlib.pyplot as plt  # optional dependency, imported when plotting
+        from matplotlib.figure import Figure  # optional dependency; no pyplot: the backend is left alone
 
         n = 3 if phases is None else 4
         if ax is None:
-            fig, ax = plt.subplots(n, 1, sharex=True, figsize=(7, 1.9 * n), constrained_layout=True)
+            fig = Figure(figsize=(7, 1.9 * n), layout="constrained")
+            ax = fig.subplots(n, 1, sharex=True)
         else:
             fig = ax[0].figure
         if len(ax) != n:

@@ -167,15 +167,10 @@ class MotionSizer:
         _show(self.table_output, self.summary())
         if self.motor_check is not None:
             _show(self.motor_output, self.motor_check.round(5))
-        if self.chart:
-            import matplotlib.pyplot as plt
-
-            if self.figure is not None:
-                plt.close(self.figure)
+        if self.chart:  # a Figure of its own (no pyplot), so nothing is left open
             self.figure = profile.plot(duty)  # the duty's phases: torque and duration
             self.figure.suptitle("the motion and its phase torques")
             _show(self.plot_output, self.figure)
-            plt.close(self.figure)
         return self.ranked
 
     def _motor_side(self, best, motor, eta) -> None:

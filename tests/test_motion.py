@@ -180,12 +180,10 @@ def test_frame_and_plot():
     f = m.to_frame()
     assert list(f.columns) == ["time_s", "position_rad", "velocity_rad_per_s", "acceleration_rad_per_s2"]
     assert len(f) == 4 * 50 + 1 and f["time_s"].iloc[-1] == pytest.approx(0.4)
-    import matplotlib.pyplot as plt
 
     ph = phases_from_motion(m, 0.01)
     fig = m.plot(ph)
     assert len(fig.axes) == 4
-    plt.close(fig)
     assert isinstance(ph, MotionPhases) and ph.to_frame().shape == (4, 5)
 
 
