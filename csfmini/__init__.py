@@ -35,6 +35,8 @@ from .bearing import (
 from .kinematics import axial_force, circular_spline_teeth, differential_speed, flexspline_teeth, speed_ratio
 from .duty import DutyCycle, Momentary, Oscillation
 from .efficiency import compensated_efficiency, torque_ratio
+from .motion import MotionError, MotionPhases, MotionProfile, brake_stop, phase_peak_speed, phases_from_motion
+from .motor import Motor, MotorDuty, inertia_ratio, listed_motors, motor_duty, motor_figures
 from .options import SelectionOptions
 from .selection import CHECKS, BatchSelection, CheckReport, DutyBatch, check, select, select_many
 
@@ -52,5 +54,7 @@ __all__ = [
     "static_safety_factor",
     "axial_force", "circular_spline_teeth", "differential_speed", "flexspline_teeth", "speed_ratio",
     "DutyCycle", "Momentary", "Oscillation", "compensated_efficiency", "torque_ratio",
+    "MotionError", "MotionPhases", "MotionProfile", "brake_stop", "phase_peak_speed", "phases_from_motion",
+    "Motor", "MotorDuty", "inertia_ratio", "listed_motors", "motor_duty", "motor_figures",
     "SelectionOptions", "CHECKS", "BatchSelection", "CheckReport", "DutyBatch", "check", "select", "select_many",
 ]

@@ -15,8 +15,8 @@ average_torque            Tav (cube mean weighted by |n|·t)                  av
 peak_torque               largest |T| of the phases                          repeated peak torque (Table 2)
 momentary_torque          |T| of the momentary event                         momentary torque limit (Table 2)
 momentary_count           allowable events, min(1e4, equation 8)             expected events (if given)
-max_input_speed           largest |n| × R                                    max input speed (Table 2)
-motor_speed               largest |n| × R                                    the motor's max speed (if given)
+max_input_speed           largest phase top speed × R (a ramp's peak)          max input speed (Table 2)
+motor_speed               largest phase top speed × R                        the motor's max speed (if given)
 average_input_speed       Nav × R (equation 12)                              average input speed limit (Table 2)
 wave_generator_life       equation 9 (L10 or L50 as the options say)         required life
 ratcheting                largest torque incl. momentary                     ratcheting torque (Table 3)
@@ -62,6 +62,7 @@ from .bearing import _dynamic_equivalent, _moment, _oscillating_life, _power_mea
 from .duty import DutyCycle
 from .errors import DutyCycleError, InvalidInputError, ModelRequiredError
 from .life import _cube_mean, _momentary_count, _wave_generator_life
+from .motion import _phase_peak_speed
 from .options import SelectionOptions, static_safety_limit
 from .stiffness import _natural_frequency, _torsion
 from .variants import MODELS, variant_arrays
@@ -192,8 +193,9 @@ class DutyBatch:
         NaN rows where there is no event (occurrences NaN: not given; loads 0 when not given).
     oscillation : numpy.ndarray
         (D, 2): oscillations per minute, half angle [degrees]; NaN where none.
-    acceleration : numpy.ndarray
-        (D, P) output acceleration [rad/s²] where the duty knows it (from a motion), else 0.
+    acceleration : numpy.ndarray or None
+        (D, P) output acceleration [rad/s²] where a duty knows it (from a motion; 0 for the others),
+        None where no duty of the batch does.
     """
 
     torque: np.ndarray
@@ -257,7 +259,8 @@ class DutyBatch:
                 has[i] |= bool(mom[i, 4] or mom[i, 5])
             if d.oscillation:
                 osc[i] = (d.oscillation.oscillations_per_minute, d.oscillation.half_angle)
-        return cls(T, n, t, Fr, Fa, Lr, La, has, mom, osc, acc)
+        known = any(d.acceleration is not None for d in duties)
+        return cls(T, n, t, Fr, Fa, Lr, La, has, mom, osc, acc if known else None)
 
     @classmethod
     def from_arrays(cls, torque, speed, duration, *, radial_load=None, axial_load=None, radial_arm=None,
@@ -409,7 +412,10 @@ def evaluate(batch: DutyBatch, spec: dict[str, np.ndarray], options: SelectionOp
         out["momentary_count"] = (allowable, col(occ), flag(np.isfinite(occ)))
     else:
         out["momentary_torque"] = out["momentary_count"] = (nan, nan, no)
-    max_in = col(absn.max(axis=1)) * R
+    # a ramp's top speed, not its average, meets the speed limits (the same as the average where
+    # the accelerations are unknown, as in a duty typed phase by phase)
+    top = absn if b.acceleration is None else _phase_peak_speed(b.speed, b.duration, b.acceleration)
+    max_in = col(top.max(axis=1)) * R
     out["max_input_speed"] = (max_in, row(spec["max_input_speed"]), yes)
     motor_max = o.motor.max_speed if o.motor is not None else o.max_motor_speed
     out["motor_speed"] = (max_in, np.array([[np.nan if motor_max is None else motor_max]]), yes if motor_max is not None else no)

@@ -815,7 +815,12 @@ def phase_peak_speed(speed, duration, acceleration):
     except ValueError:
         raise InvalidInputError(f"speed, duration and acceleration cannot be broadcast together: shapes "
                                 f"{np.shape(n)}, {np.shape(t)}, {np.shape(a)}") from None
-    return result(np.abs(n) + np.abs(a) * t / 2 / RPM)
+    return result(_phase_peak_speed(n, t, a))
+
+
+def _phase_peak_speed(speed, duration, acceleration):
+    """|n̄| + |α|·t/2 in r/min (kernel)."""
+    return np.abs(speed) + np.abs(acceleration) * duration / 2 / RPM
 
 
 def brake_stop(brake_torque, speed, load_inertia, *, friction_torque=0.0, reflected_inertia=0.0):

@@ -8,9 +8,11 @@ import re
 import pytest
 
 import csfmini
-from csfmini import bearing, curves, digitize, efficiency, kinematics, life, stiffness, units
+from csfmini import (bearing, checks, curves, digitize, efficiency, kinematics, life, motion, motor, options, stiffness,
+                     units, variants)
 
-MODULES = (csfmini, units, life, stiffness, bearing, kinematics, efficiency, curves, digitize)
+MODULES = (csfmini, units, life, stiffness, bearing, kinematics, efficiency, curves, digitize, motion, motor, options,
+           checks, variants)
 FUNCTIONS = sorted({(m.__name__, n): getattr(m, n) for m in MODULES for n in getattr(m, "__all__", [])
                     if inspect.isfunction(getattr(m, n))}.items())
 

@@ -244,3 +244,17 @@ def test_an_impacts_bearing_loads_count_in_p0_and_the_moment():
     assert b["static_safety_value"] == pytest.approx(csfmini.static_safety_factor(ob.static_rating, P0), rel=1e-12)
     assert b["bearing_life_value"] == a["bearing_life_value"]  # the life averages the phases only
     assert b["static_safety_limit"] == 3.0  # and the event is an impact (list 4)
+
+
+def test_speed_limits_meet_a_ramps_top_speed():
+    """π rad in 0.2 s with half the time accelerating (a triangle): the top speed is
+    2·π/0.2 = 31.416 rad/s = 300 r/min at the output, 30,000 r/min at CSF-8-100's input, twice the
+    ramps' average speed, which is what the phases carry."""
+    move = csfmini.MotionProfile.point_to_point(np.pi, 0.2, accel_fraction=0.5)
+    duty = DutyCycle.from_motion(move, 0.001)
+    assert duty.speed.max() == pytest.approx(150.0)
+    row = csfmini.select(duty).set_index("code").loc["CSF-8-100-1U"]
+    assert row["max_input_speed_value"] == pytest.approx(30_000.0, rel=1e-9)
+    assert not row["max_input_speed_ok"]  # Table 2: 8,500 r/min
+    typed = DutyCycle(duty.torque, duty.speed, duty.duration)  # the same phases, accelerations unknown
+    assert csfmini.select(typed).set_index("code").loc["CSF-8-100-1U", "max_input_speed_value"] == pytest.approx(15_000.0)
