@@ -302,6 +302,8 @@ def close(a, b, rel=1e-9, abs_=0.0) -> bool:
         fields = a._fields if hasattr(a, "_fields") else [f.name for f in dataclasses.fields(a)]
         return all(getattr(a, f) == getattr(b, f) if isinstance(getattr(a, f), str) else close(getattr(a, f), getattr(b, f), rel, abs_)
                    for f in fields)
+    if hasattr(a, "to_frame") and not isinstance(a, (pd.Series, pd.DataFrame)):
+        return close(a.to_frame(), b.to_frame(), rel, abs_)
     if isinstance(a, dict):
         return a.keys() == b.keys() and all(a[k] == b[k] if isinstance(a[k], (str, bool, np.bool_)) else close(a[k], b[k], rel, abs_)
                                             for k in a)

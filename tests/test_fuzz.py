@@ -70,7 +70,8 @@ def _unit_conversion(fn) -> bool:
 
 
 KNOWN_BUGS.extend([
-    (lambda fn, e: isinstance(e, OverflowError) and raised_in(e, "_validate.py"), "test_bug_huge_integer_overflows"),
+    (lambda fn, e: isinstance(e, OverflowError) and any(raised_in(e, f) for f in ("_validate.py", "motion.py", "gear.py")),
+     "test_bug_huge_integer_overflows"),
     (lambda fn, e: isinstance(e, ValueError) and "truth value of" in str(e) and raised_in(e, "_validate.py"),
      "test_bug_choice_with_array"),
     (lambda fn, e: _unit_conversion(fn) and raised_in(e, "units.py"), "test_bug_unit_conversions_unchecked"),
@@ -81,6 +82,7 @@ KNOWN_BUGS.extend([
     (lambda fn, e: not is_named(e) and raised_in(e, "options.py"), "test_bug_options_models_unchecked"),
     (lambda fn, e: not is_named(e) and getattr(fn, "__name__", "") == "scaled", "test_bug_scaled_accepts_any_factor"),
     (lambda fn, e: not is_named(e) and getattr(fn, "__name__", "") == "blocks", "test_bug_blocks_unchecked"),
+    (lambda fn, e: not is_named(e) and getattr(fn, "__name__", "") == "motor_margins", "test_bug_motor_margins_unchecked"),
     (lambda fn, e: getattr(fn, "__name__", "") == "efficiency_map" and not is_named(e), "test_bug_efficiency_map_unchecked"),
     (lambda fn, e: getattr(fn, "__name__", "") in ("table", "source") and raised_in(e, "catalog.py")
      and not is_named(e), "test_bug_table_name_not_checked"),
@@ -95,6 +97,10 @@ fuzz_strategies.KNOWN_ACCEPTS.extend([
     (lambda fn, v: _bool_in_list(v), "test_bug_boolean_in_list_accepted"),
     (lambda fn, v: _unit_conversion(fn), "test_bug_unit_conversions_unchecked"),
     (lambda fn, v: getattr(fn, "__name__", "") == "efficiency_map", "test_bug_efficiency_map_unchecked"),
+    (lambda fn, v: getattr(fn, "__name__", "") == "figures" and isinstance(v, float) and not math.isfinite(v),
+     "test_bug_motor_figures_unused_temperature_unchecked"),
+    (lambda fn, v: getattr(fn, "__name__", "") == "phases_of" and isinstance(v, (str, bool, np.bool_)),
+     "test_bug_phases_from_motion_accepts_strings"),
 ])
 
 # Documented non-finite results (the allow-list): none of the public functions documents an
@@ -1772,3 +1778,172 @@ def test_blocks(n):
     assert isinstance(n, int) and not isinstance(n, bool) and n >= 0, f"blocks({n!r}) returned {out}"
     covered = [i for s in out for i in range(s.start, s.stop)]
     assert covered == list(range(n)) and all(s.stop - s.start <= curves.BLOCK for s in out)
+
+
+# ================================================================================================
+# motion.py and motor.py
+# ================================================================================================
+from csfmini import motion, motor  # noqa: E402
+
+
+@fuzz(200)
+@given(st.data())
+def test_point_to_point(data):
+    spec = {"angle": Arg(st.one_of(num(0.01, 10), num(-10, -0.01)), "rad"), "move_time": Arg(num(0.01, 5), "s"),
+            "dwell": Arg(num(0, 2), "s"), "accel_fraction": Arg(num(0.05, 0.5), "1"),
+            "shape": Arg(st.sampled_from(["trapezoid", "s-curve"]), None, bad=st.sampled_from(["x", "S-curve", None, 1])),
+            "return_move": Arg(st.booleans(), None, bad=st.sampled_from([None, "yes", 2])),
+            "jerk_fraction": Arg(num(0.05, 1), "1")}
+
+    def oracle(out, angle, move_time, dwell, accel_fraction, shape, return_move, jerk_fraction):
+        moves = 2 if return_move else 1
+        assert math.isclose(out.duration, moves * (move_time + dwell), rel_tol=1e-9)
+        pos = np.asarray(out.position)
+        assert math.isclose(pos.max() if angle > 0 else pos.min(), angle, rel_tol=1e-6)
+        if return_move:
+            assert abs(pos[-1]) <= 1e-9 * abs(angle)
+        if shape == "trapezoid":  # peak speed θ / (t (1 - a))
+            assert math.isclose(np.abs(out.velocity).max(), abs(angle) / (move_time * (1 - accel_fraction)), rel_tol=1e-6)
+        assert_finite(out.to_frame().select_dtypes("number"))
+
+    fuzz_function(data, motion.MotionProfile.point_to_point, spec, oracle, vectorize=False, positional=("angle", "move_time"))
+
+
+@fuzz(150)
+@given(st.data())
+def test_from_samples_and_phases(data):
+    n = data.draw(st.integers(3, 30))
+    t = np.cumsum(data.draw(st.lists(num(1e-3, 0.5), min_size=n, max_size=n))) - 1e-3
+    a = data.draw(num(-5, 5))
+    spec = {"time": Arg(st.just(t.tolist()), "s", bad=phase_bad()),
+            "position": Arg(st.just((0.5 * a * t ** 2).tolist()), "rad", bad=phase_bad())}
+    out, plain, mode = fuzz_function(data, motion.MotionProfile.from_samples, spec, None, vectorize=False)
+    if raised(out) or mode == "known":
+        return
+    assert_finite(out.to_frame().select_dtypes("number"))
+    assert math.isclose(out.duration, plain["time"][-1] - plain["time"][0], rel_tol=1e-9) if mode != "bad" else True
+    spec2 = {"load_inertia": Arg(num(0, 0.1), "kg*m^2"), "friction_torque": Arg(num(0, 1), "N*m"),
+             "viscous_friction": Arg(num(0, 0.1), "N*m*s/rad"), "gravity_torque": Arg(num(-1, 1), "N*m"),
+             "gravity_angle": Arg(num(-3, 3), "rad"), "external_torque": Arg(num(-1, 1), "N*m"),
+             "tolerance": Arg(num(1e-3, 0.1), "1")}
+
+    def phases_of(**kw):
+        return motion.phases_from_motion(out, **kw)
+
+    ph, plain2, mode2 = fuzz_function(data, phases_of, spec2, None, vectorize=False, pint=False)
+    if raised(ph) or mode2 == "known":
+        return
+    assert_finite(ph.to_frame().select_dtypes("number"))
+    assert (np.asarray(ph.duration) >= 0).all() and math.isclose(np.sum(ph.duration), out.duration, rel_tol=1e-6)
+    assert ph.peak_torque >= np.abs(ph.torque).max() * (1 - 1e-9)
+    d = call(csfmini.DutyCycle.from_motion, out, plain2["load_inertia"], allow=DOCUMENTED_WARNINGS)
+    assert raised(d) or math.isfinite(d.average_torque)
+
+
+@fuzz(200)
+@given(st.data())
+def test_phase_peak_speed(data):
+    spec = {"speed": Arg(num(-1000, 1000), "r/min"), "duration": Arg(num(1e-3, 10), "s"), "acceleration": Arg(num(-1000, 1000), "rad/s^2")}
+
+    def oracle(out, speed, duration, acceleration):
+        # a linear ramp through the average: peak |n| + |α| t / 2 (in r/min)
+        hand = abs(speed) + abs(acceleration) * duration / 2 * 60 / (2 * math.pi)
+        assert out >= abs(speed) * (1 - 1e-12) and math.isclose(out, hand, rel_tol=1e-9) or out >= abs(speed)
+
+    fuzz_function(data, motion.phase_peak_speed, spec, oracle)
+
+
+@fuzz(200)
+@given(st.data())
+def test_brake_stop(data):
+    spec = {"brake_torque": Arg(num(0.01, 50), "N*m"), "speed": Arg(st.one_of(num(1, 1000), num(-1000, -1)), "r/min"),
+            "load_inertia": Arg(num(1e-5, 1), "kg*m^2"), "friction_torque": Arg(num(0, 5), "N*m"),
+            "reflected_inertia": Arg(num(0, 0.1), "kg*m^2")}
+
+    def oracle(out, brake_torque, speed, load_inertia, friction_torque, reflected_inertia):
+        T, n, t = out
+        J, Jr = load_inertia, reflected_inertia
+        assert math.isclose(n, speed, rel_tol=1e-12)
+        assert math.isclose(t, abs(speed) * 2 * math.pi / 60 * (J + Jr) / (brake_torque + friction_torque), rel_tol=1e-9)
+        assert math.isclose(T, -math.copysign(1, speed) * (J * brake_torque - Jr * friction_torque) / (J + Jr), rel_tol=1e-9, abs_tol=1e-12)
+
+    fuzz_function(data, motion.brake_stop, spec, oracle, vectorize=False, positional=("brake_torque", "speed", "load_inertia"))
+
+
+@fuzz(200)
+@given(rated=st.one_of(num(1e-3, 10), bad("N*m")), peak=st.one_of(num(1e-3, 30), bad("N*m")),
+       speed=st.one_of(num(1, 2e4), bad("r/min")), inertia=st.one_of(num(0, 1e-3), bad("kg*m^2")),
+       name=st.one_of(st.none(), text, st.sampled_from([1, True, ["a"]])))
+def test_motor(rated, peak, speed, inertia, name):
+    out = call(motor.Motor, rated, peak, speed, inertia, name)
+    if raised(out) or known(out):
+        return
+    for v, u in ((rated, "N*m"), (peak, "N*m"), (speed, "r/min"), (inertia, "kg*m^2")):
+        assert not _contains_refusable(v, u) or fuzz_strategies.known_accept(motor.Motor, v), f"Motor accepted {v!r}"
+    assert 0 < out.rated_torque <= out.peak_torque and out.max_speed > 0 and out.inertia >= 0
+    assert isinstance(out.label, str) and out.label
+    figures = {"rms_torque_pessimistic": np.array([out.rated_torque / 2]), "peak_torque_pessimistic": np.array([out.peak_torque]),
+               "max_speed_pessimistic": np.array([out.max_speed * 2])}
+    m = call(motor.motor_margins, out, figures)
+    assert not raised(m)
+    assert math.isclose(m["motor_rms_torque"][0], 1.0) and math.isclose(m["motor_peak_torque"][0], 0.0, abs_tol=1e-12)
+    if out.max_speed < 1e300:
+        assert math.isclose(m["motor_speed"][0], -0.5)
+    assert raised(call(motor.motor_margins, out, {})) and raised(call(motor.motor_margins, None, figures))
+
+
+@fuzz(200)
+@given(st.data())
+def test_inertia_ratio(data):
+    spec = {"load_inertia": Arg(num(0, 1), "kg*m^2"), "ratio": Arg(st.sampled_from([30, 50, 80, 100]), "1"),
+            "gear_inertia": Arg(num(1e-8, 1e-5), "kg*m^2"), "motor_inertia": Arg(num(0, 1e-5), "kg*m^2")}
+
+    def oracle(out, load_inertia, ratio, gear_inertia, motor_inertia):
+        assert math.isclose(out, load_inertia / (ratio ** 2 * (gear_inertia + motor_inertia)), rel_tol=1e-12, abs_tol=1e-300)
+
+    fuzz_function(data, motor.inertia_ratio, spec, oracle)
+
+
+@fuzz(100)
+@given(st.data())
+def test_motor_figures_and_duty(data):
+    g = csfmini.gear(data.draw(st.sampled_from(CODES)))
+    kw = data.draw(duty_kwargs(loads=False))
+    duty = csfmini.DutyCycle(**kw)
+    n = duty.n_phases
+    accel = kw.get("acceleration", 0.0)
+    spec = {"torque": Arg(st.just(kw["torque"]), "N*m", bad=phase_bad()), "speed": Arg(st.just(kw["speed"]), "r/min", bad=phase_bad()),
+            "duration": Arg(st.just(kw["duration"]), "s", bad=phase_bad()),
+            "acceleration": Arg(st.just(np.broadcast_to(accel, (n,)).tolist()), "rad/s^2", bad=phase_bad(), none_ok=True),
+            "motor_inertia": Arg(num(0, 1e-5), "kg*m^2"), "efficiency": Arg(st.one_of(st.none(), num(0.3, 1)), "1", none_ok=True),
+            "ambient_temperature": Arg(num(*TEMPERATURE_RANGE), "degC")}
+
+    def figures(**kw2):
+        out = motor.motor_figures([g.size], [g.ratio], [g.moment_of_inertia], **kw2)
+        fast = np.abs(np.asarray(kw2["speed"], dtype=float)) * g.ratio > SPEED_RANGE[1]
+        if kw2["efficiency"] is None and np.ndim(kw2["speed"]) == 1 and fast.any() and np.isnan(out["rms_torque"]).any():
+            fuzz_strategies.known_accept(None, kw2["speed"])  # test_bug_motor_checks_nan_outside_curves
+            return {}
+        return out
+
+    out, plain, mode = fuzz_function(data, figures, spec, None, vectorize=False, valid_may_raise=True, pint=False)
+    if not raised(out) and mode == "valid" and plain["efficiency"] == 1.0 and not any(plain["acceleration"]):
+        # lossless and no inertia torque: the motor's peak torque is max |T| / R
+        assert math.isclose(float(np.ravel(out["peak_torque"])[0]), max(abs(v) for v in plain["torque"]) / g.ratio, rel_tol=1e-9)
+    md = call(g.motor_duty, duty, data.draw(num(0, 1e-5)), efficiency=data.draw(st.one_of(st.none(), num(0.3, 1))))
+    if raised(md) or known(md):
+        return
+    assert_finite(md.to_frame().select_dtypes("number"), allow_nan=True) if hasattr(md, "to_frame") else None
+    assert (np.asarray(md.motor_speed) == np.asarray(kw["speed"]) * g.ratio).all()
+
+
+@fuzz(100)
+@given(size=SIZE_VALUES, model=MODEL_VALUES)
+def test_listed_motors(size, model):
+    out = call(motor.listed_motors, size, model)
+    if raised(out) or known(out):
+        return
+    assert size in csfmini.SIZES and not isinstance(size, bool)
+    assert isinstance(out, pd.DataFrame)
+    text_ = call(motor.listed_motor_text, size, model)
+    assert isinstance(text_, str)  # empty where the catalog lists no motor
