@@ -1947,3 +1947,196 @@ def test_listed_motors(size, model):
     assert isinstance(out, pd.DataFrame)
     text_ = call(motor.listed_motor_text, size, model)
     assert isinstance(text_, str)  # empty where the catalog lists no motor
+
+
+# ================================================================================================
+# Regression tests of the bugs this suite found (strict xfail: each flips when fixed; then remove
+# the marker and the matching KNOWN_BUGS / KNOWN_WARNINGS / KNOWN_ACCEPTS entry above)
+# ================================================================================================
+def _named(exc_info_type) -> bool:
+    return exc_info_type.__module__.startswith("csfmini")
+
+
+def _refuses(fn, *args, **kwargs):
+    """fn(*args) raises a named csfmini ValueError/TypeError/KeyError with a message, and warns nothing."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            fn(*args, **kwargs)
+        except (ValueError, TypeError, KeyError) as exc:
+            assert _named(type(exc)) and str(exc), f"raised {type(exc).__module__}.{type(exc).__name__}: {exc}"
+        else:
+            raise AssertionError(f"{getattr(fn, '__qualname__', fn)}{args} was accepted")
+    assert not caught, [str(w.message) for w in caught]
+
+
+def _finite_or_refused(fn, *args):
+    """fn(*args) either raises a named csfmini error or returns a finite result, and warns nothing."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            out = fn(*args)
+        except (ValueError, TypeError, KeyError) as exc:
+            assert _named(type(exc)), f"raised {type(exc).__module__}.{type(exc).__name__}: {exc}"
+            out = None
+    assert not caught, [str(w.message) for w in caught]
+    if out is not None:
+        assert np.isfinite(np.asarray(out, dtype=float)).all(), out
+
+
+@pytest.mark.xfail(strict=True, reason="_validate.py:_numbers (and motion.py:_plain): a 400-digit integer raises a raw "
+                                       "OverflowError instead of InvalidInputError")
+@pytest.mark.parametrize("call_", [
+    lambda: csfmini.average_load_torque([10 ** 400], [1.0], [1.0]),
+    lambda: motor.Motor(10 ** 400, 10 ** 401, 1000, 0),
+    lambda: motion.brake_stop(10 ** 400, 60.0, 0.01),
+], ids=["average_load_torque", "Motor", "brake_stop"])
+def test_bug_huge_integer_overflows(call_):
+    _refuses(call_)
+
+
+@pytest.mark.xfail(strict=True, reason="_validate.py:_numbers: a boolean inside a list ([1.0, True]) is taken as 1.0 "
+                                       "(numpy casts the list to float before the check)")
+def test_bug_boolean_in_list_accepted():
+    _refuses(csfmini.average_load_torque, [1.0, True], [10, 10], [1, 1])
+
+
+@pytest.mark.xfail(strict=True, reason="_validate.py:_numbers: a complex number is cast to its real part with a "
+                                       "ComplexWarning instead of being refused")
+def test_bug_complex_accepted():
+    _refuses(csfmini.natural_frequency, 1 + 1j, 1.0)
+
+
+@pytest.mark.xfail(strict=True, reason="kernels of life/stiffness/kinematics/efficiency/bearing/motor/motion: huge finite "
+                                       "inputs overflow with a RuntimeWarning and return 0, inf or a wrong integer")
+@pytest.mark.parametrize("fn, args", [
+    (csfmini.momentary_torque_count, (54.0, 1e308)),          # 0.0 (should be ~1e-304 or refused)
+    (csfmini.torque_for_angle, (1e308, 1.0, 2.0, 10.0, 10.0, 10.0)),  # inf
+    (csfmini.natural_frequency, (1e300, 1e-9)),                # inf
+    (csfmini.flexspline_teeth, (1e308,)),                       # -9223372036854775808
+    (csfmini.torque_ratio, (1e308, 1e-3)),                      # inf
+    (csfmini.load_coefficients, (1e308, 0.0, 1e308, 0.0, 0.0, 1e-3)),  # warns, (1.0, 0.45)
+    (motion.phase_peak_speed, (1.0, 1e308, 1e308)),             # inf
+    (motor.inertia_ratio, (1.0, 100, 5e-324, 0.0)),             # inf
+    (units.to_inlb, (1e308,)),                                  # inf
+], ids=lambda v: getattr(v, "__name__", None))
+def test_bug_overflow_warning_leaks(fn, args):
+    _finite_or_refused(fn, *args)
+
+
+@pytest.mark.xfail(strict=True, reason="_validate.py:choice: an array argument raises numpy's raw 'truth value of an "
+                                       "array is ambiguous' ValueError (speed_ratio, curve_data)")
+@pytest.mark.parametrize("call_", [
+    lambda: csfmini.speed_ratio(100, np.array(["a", "b"]), "wave_generator", "flexspline"),
+    lambda: curves.curve_data(np.array(["a", "b"])),
+], ids=["speed_ratio", "curve_data"])
+def test_bug_choice_with_array(call_):
+    _refuses(call_)
+
+
+@pytest.mark.xfail(strict=True, reason="units.py:to_*/from_*: no input check; NaN passes through, a string or a pint "
+                                       "quantity raises raw numpy/pint errors")
+@pytest.mark.parametrize("value", [NAN_, "1", [1.0, "a"]], ids=["nan", "str", "mixed"])
+def test_bug_unit_conversions_unchecked(value):
+    _refuses(units.to_inlb, value)
+
+
+@pytest.mark.xfail(strict=True, reason="units.py:magnitude: an unknown unit raises a builtin KeyError, not a csfmini one")
+def test_bug_magnitude_unknown_unit():
+    _refuses(units.magnitude, 1.0, "furlong")
+
+
+@pytest.mark.xfail(strict=True, reason="gear.py:gears: gears(1) raises a raw TypeError ('int' object is not iterable)")
+def test_bug_gears_non_iterable():
+    _refuses(csfmini.gears, 1)
+
+
+@pytest.mark.xfail(strict=True, reason="catalog.py:table: an array as the name raises numpy's raw ValueError")
+def test_bug_table_name_not_checked():
+    _refuses(csfmini.table, np.array([]))
+
+
+@pytest.mark.xfail(strict=True, reason="variants.py:check_variant/code_of, gear.py:Gear: a float size 5.0 is accepted and "
+                                       "makes the code 'CSF-5.0-30-1U', which gear() refuses")
+def test_bug_float_size_makes_bad_code():
+    from csfmini.variants import code_of
+    assert code_of(5.0, 30, "1U") == "CSF-5-30-1U"
+    g = csfmini.Gear(5.0, 30, "1U")
+    assert csfmini.gear(g.code).code == g.code
+
+
+@pytest.mark.xfail(strict=True, reason="gear.py:Gear.efficiency_map: its grids are not validated: a string is taken as "
+                                       "a number, pint quantities are stripped with UnitStrippedWarning, bad types raise raw")
+def test_bug_efficiency_map_unchecked():
+    g = csfmini.gear("CSF-8-100-1U")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        quantities = g.efficiency_map(Q([1.0], "kHz") / 60, [20.0], [2.4])  # 1000 r/min
+    assert quantities["input_speed_rpm"].iloc[0] == pytest.approx(1000.0)
+    _refuses(g.efficiency_map, [1000], [20], "1")
+
+
+@pytest.mark.xfail(strict=True, reason="gear.py:Gear.check_bolts/check_input_shaft/positioning_budget: an array "
+                                       "argument raises a raw TypeError (float() of an array; a list in a format spec)")
+@pytest.mark.parametrize("call_", [
+    lambda: csfmini.gear("CSF-8-100-1U").check_bolts([[1.0, 2.0], [3.0, 4.0]]),
+    lambda: csfmini.gear("CSF-8-100-1U").check_input_shaft(np.ones((2, 2)), 0.0),
+    lambda: csfmini.gear("CSF-8-30-1U").positioning_budget([0.0], oldham=1),
+], ids=["check_bolts", "check_input_shaft", "positioning_budget"])
+def test_bug_gear_methods_raw_errors(call_):
+    _refuses(call_)  # each takes one float (or a bool oldham): an array is refused by name
+
+
+@pytest.mark.xfail(strict=True, reason="checks.py:DutyBatch.from_arrays: an oscillation of shape (D, 0) raises numpy's raw "
+                                       "broadcast ValueError")
+def test_bug_from_arrays_raw_errors():
+    _refuses(csfmini.DutyBatch.from_arrays, [[1.0]], [[1.0]], [[1.0]], radial_load=[[0.0]], radial_arm=0.0,
+             oscillation=np.zeros((1, 0)))
+
+
+@pytest.mark.xfail(strict=True, reason="options.py:SelectionOptions: models=True is accepted; select() then raises a raw "
+                                       "TypeError ('bool' object is not iterable)")
+def test_bug_options_models_unchecked():
+    _refuses(csfmini.SelectionOptions, models=True)
+
+
+@pytest.mark.xfail(strict=True, reason="checks.py:DutyBatch.scaled: the factor is not checked: NaN gives a NaN batch, a "
+                                       "string a raw numpy error")
+@pytest.mark.parametrize("factor", [NAN_, "2"], ids=["nan", "str"])
+def test_bug_scaled_accepts_any_factor(factor):
+    _refuses(csfmini.DutyBatch.from_arrays([[1.0]], [[10.0]], [[1.0]]).scaled, factor)
+
+
+@pytest.mark.xfail(strict=True, reason="curves.py:blocks: blocks(-1) and blocks(True) return slices, blocks(1.5) raises "
+                                       "a raw TypeError")
+@pytest.mark.parametrize("n", [-1, True, 1.5])
+def test_bug_blocks_unchecked(n):
+    _refuses(curves.blocks, n)
+
+
+@pytest.mark.xfail(strict=True, reason="motor.py:motor_margins: figures without the pessimistic keys raise a raw KeyError")
+def test_bug_motor_margins_unchecked():
+    _refuses(motor.motor_margins, motor.Motor(0.05, 0.15, 6000, 1e-6), {})
+
+
+@pytest.mark.xfail(strict=True, reason="motor.py:motor_figures: ambient_temperature is not checked when a fixed "
+                                       "efficiency is given (NaN accepted)")
+def test_bug_motor_figures_unused_temperature_unchecked():
+    _refuses(motor.motor_figures, [8], [100], [3e-7], [1.0], [10.0], [1.0], [0.0], efficiency=1.0, ambient_temperature=NAN_)
+
+
+@pytest.mark.xfail(strict=True, reason="motion.py:phases_from_motion (_plain): a numeric string ('1') is accepted as "
+                                       "viscous_friction")
+def test_bug_phases_from_motion_accepts_strings():
+    _refuses(motion.phases_from_motion, motion.MotionProfile.point_to_point(1.0, 0.3), 0.01, viscous_friction="1")
+
+
+@pytest.mark.xfail(strict=True, reason="motor.py:motor_figures / checks.py motor checks: a phase beyond the curves' "
+                                       "3500 r/min (even of zero duration) gives NaN motor figures, explained as 'the "
+                                       "catalog gives no value for this variant'")
+def test_bug_motor_checks_nan_outside_curves():
+    M = motor.Motor(0.05, 0.15, 6000, 1e-6)
+    duty = csfmini.DutyCycle([0.0, 1.0], [36.0, 1.0], [0.0, 1.0])  # 36 r/min x 100 = 3600 r/min, for 0 s
+    report = csfmini.check(csfmini.gear("CSF-5-100-1U"), duty, motor=M)
+    assert math.isfinite(report.table.loc["motor_rms_torque", "value"])
+    assert not any("catalog gives no value" in e for e in report.explanations)
