@@ -97,6 +97,7 @@ fuzz_strategies.KNOWN_ACCEPTS.extend([
     (lambda fn, v: _bool_in_list(v), "test_bug_boolean_in_list_accepted"),
     (lambda fn, v: _unit_conversion(fn), "test_bug_unit_conversions_unchecked"),
     (lambda fn, v: getattr(fn, "__name__", "") == "efficiency_map", "test_bug_efficiency_map_unchecked"),
+    (lambda fn, v: getattr(fn, "__name__", "") in ("Stiffness", "output_bearing"), "test_bug_value_classes_unchecked"),
     (lambda fn, v: getattr(fn, "__name__", "") == "figures" and isinstance(v, float) and not math.isfinite(v),
      "test_bug_motor_figures_unused_temperature_unchecked"),
     (lambda fn, v: getattr(fn, "__name__", "") == "phases_of" and isinstance(v, (str, bool, np.bool_)),
@@ -1949,6 +1950,32 @@ def test_listed_motors(size, model):
     assert isinstance(text_, str)  # empty where the catalog lists no motor
 
 
+# -- the value classes of csfmini.__all__: Stiffness, OutputBearing, InputBearing ---------------------
+@fuzz(150)
+@given(st.data())
+def test_value_classes(data):
+    model = data.draw(stiffness_model())
+    spec = {k: Arg(st.just(v), "N*m" if k.startswith("T") else "N*m/rad") for k, v in model.items()}
+
+    def oracle(out, T1, T2, K1, K2, K3):
+        assert math.isclose(out.theta1, T1 / K1, rel_tol=1e-12)
+        assert math.isclose(out.theta2, T1 / K1 + (T2 - T1) / K2, rel_tol=1e-12)
+
+    fuzz_function(data, csfmini.Stiffness, spec, oracle, vectorize=False, pint=False, valid_may_raise=True)
+    g = csfmini.gear(data.draw(st.sampled_from(CODES)))
+    ob = g.output_bearing
+    fields = {k: Arg(st.just(getattr(ob, k)), None, pint=False) for k in ("pitch_diameter", "offset", "dynamic_rating",
+                                                                          "static_rating", "allowable_moment", "moment_stiffness")}
+    for k, u in zip(fields, ("m", "m", "N", "N", "N*m", "N*m/rad")):
+        fields[k].unit = u
+    def output_bearing(**kw):
+        return csfmini.OutputBearing(**kw, allowable_radial_load=ob.allowable_radial_load, allowable_axial_load=ob.allowable_axial_load)
+
+    fuzz_function(data, output_bearing, fields, None, vectorize=False, pint=False, valid_may_raise=True)
+    ib = csfmini.InputBearing("x", 100.0, 50.0)
+    assert ib.designation == "x" and ib.dynamic_rating == 100.0
+
+
 # ================================================================================================
 # Regression tests of the bugs this suite found (strict xfail: each flips when fixed; then remove
 # the marker and the matching KNOWN_BUGS / KNOWN_WARNINGS / KNOWN_ACCEPTS entry above)
@@ -2140,3 +2167,15 @@ def test_bug_motor_checks_nan_outside_curves():
     report = csfmini.check(csfmini.gear("CSF-5-100-1U"), duty, motor=M)
     assert math.isfinite(report.table.loc["motor_rms_torque", "value"])
     assert not any("catalog gives no value" in e for e in report.explanations)
+
+
+@pytest.mark.xfail(strict=True, reason="gear.py:Stiffness/OutputBearing/InputBearing (public in csfmini.__all__): no "
+                                       "check on construction; None, NaN, negative or T2 < T1 are stored as given")
+@pytest.mark.parametrize("call_", [
+    lambda: csfmini.Stiffness(NAN_, 2.0, 10.0, 10.0, 10.0),
+    lambda: csfmini.Stiffness(3.0, 2.0, 10.0, 10.0, 10.0),
+    lambda: csfmini.OutputBearing(-0.035, 0.0114, 6120.0, 8720.0, 15.0, 1e4, None, 100.0),
+    lambda: csfmini.InputBearing("x", NAN_, 50.0),
+], ids=["stiffness_nan", "stiffness_T2_below_T1", "bearing_negative_diameter", "input_bearing_nan"])
+def test_bug_value_classes_unchecked(call_):
+    _refuses(call_)
