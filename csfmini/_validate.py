@@ -6,7 +6,8 @@ valid. Nothing is clamped: bad input raises.
 
 from __future__ import annotations
 
-from typing import Any
+import functools
+from typing import Any, Callable
 
 import numpy as np
 
@@ -53,21 +54,34 @@ def as_array(name: str, value: Any, unit: str, sign: str = "any") -> np.ndarray:
     return arr
 
 
+_NOT_NUMBERS = (str, bytes, bool, np.bool_, complex, np.complexfloating, type(None))
+
+
 def _numbers(name: str, value: Any, raw: Any, unit: str) -> np.ndarray:
-    """``raw`` as floats, refusing what only looks numeric: strings, booleans, None."""
+    """``raw`` as floats, refusing what only looks numeric: strings, booleans (also inside a list
+    of floats, which numpy would cast to 1.0), complex numbers, None, and integers too large for
+    a float."""
     bad = InvalidInputError(f"{name} must be a number or an array of numbers [{unit}], got {value!r}")
     try:
         probe = np.asarray(raw)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise bad from None
-    if probe.dtype.kind in "bUSVMm":
+    if probe.dtype.kind in "bUSVMmc":
         raise bad
-    if probe.dtype.kind == "O" and any(isinstance(x, (str, bytes, bool, np.bool_)) or x is None for x in probe.ravel()):
-        raise bad
+    if probe.dtype.kind == "O" or isinstance(raw, (list, tuple)):
+        try:
+            items = np.asarray(raw, dtype=object).ravel().tolist()
+        except (TypeError, ValueError):
+            raise bad from None
+        if any(issubclass(k, _NOT_NUMBERS) for k in {type(x) for x in items}):
+            raise bad
     try:
         return np.asarray(probe, dtype=float)
     except (TypeError, ValueError):
         raise bad from None
+    except OverflowError:
+        raise InvalidInputError(f"{name} must be a number that fits a float [{unit}], got an integer too large "
+                                "for one") from None
 
 
 def phase_arrays(**arrays: np.ndarray) -> list[np.ndarray]:
@@ -113,8 +127,34 @@ def result(out: np.ndarray) -> Any:
 
 
 def choice(name: str, value: Any, choices) -> Any:
-    """Return ``value`` if it is one of ``choices``, else raise naming the valid choices."""
-    if value not in choices:
+    """Return ``value`` if it is one of ``choices``, else raise naming the valid choices.
+
+    Only a hashable scalar can be a choice: an array or a list is refused by name, not compared.
+    """
+    try:
+        ok = not isinstance(value, (np.ndarray, list, dict, set)) and value in choices
+    except (TypeError, ValueError):
+        ok = False
+    if not ok:
         valid = ", ".join(repr(c) for c in choices)
         raise InvalidInputError(f"{name} must be one of {valid}, got {value!r}")
     return value
+
+
+def guarded(fn: Callable) -> Callable:
+    """Run a formula function with numpy's overflow and invalid-operation traps on: finite inputs
+    whose result (or an intermediate one) does not fit a float64 raise :class:`OutOfRangeError`
+    naming the function, instead of a RuntimeWarning and an inf, a NaN or a wrong 0."""
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        try:
+            with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
+                return fn(*args, **kwargs)
+        except FloatingPointError as exc:
+            raise OutOfRangeError(
+                f"{fn.__name__}: the arguments are too large or too small for the result to be computed in "
+                f"double precision ({exc}); give values of engineering size"
+            ) from None
+
+    return wrapper

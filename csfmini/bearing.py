@@ -10,7 +10,7 @@ import warnings
 
 import numpy as np
 
-from ._validate import as_array, broadcast, in_range, result
+from ._validate import as_array, broadcast, guarded, in_range, result
 from .catalog import table
 from .life import _finite_sum, _phases
 
@@ -103,6 +103,7 @@ def warn_fretting(half_angle, stacklevel: int = 3) -> None:
         )
 
 
+@guarded
 def max_moment_load(radial_load, axial_load, radial_arm, axial_arm, offset):
     """Maximum moment load on the output bearing (catalog p. 13).
 
@@ -140,6 +141,7 @@ def max_moment_load(radial_load, axial_load, radial_arm, axial_arm, offset):
     return result(_moment(Fr, Fa, Lr, La, R))
 
 
+@guarded
 def average_bearing_load(load, output_speed, duration):
     """Average radial or axial load of a duty cycle (equations 10 and 11).
 
@@ -173,6 +175,7 @@ def _equivalent_radial(Frav, Faav, Lr, La, R, dp):
     return Frav + 2.0 * (Frav * (Lr + R) + Faav * La) / dp
 
 
+@guarded
 def load_coefficients(radial_load, axial_load, radial_arm, axial_arm, offset, pitch_diameter):
     """Radial and axial load coefficients X, Y of list 2.
 
@@ -224,6 +227,7 @@ def _xy(Frav, Faav, Lr, La, R, dp):
     return X, Y, base
 
 
+@guarded
 def dynamic_equivalent_load(radial_load, axial_load, radial_arm, axial_arm, offset, pitch_diameter):
     """Dynamic equivalent radial load on the output bearing (equation 14, list 2).
 
@@ -263,6 +267,7 @@ def _life_args(dynamic_rating, equivalent_load, load_factor):
     return C, Pc, fw
 
 
+@guarded
 def output_bearing_life(dynamic_rating, equivalent_load, average_output_speed, load_factor=1.0):
     """L10 life of the output bearing in rotation (equation 13).
 
@@ -295,6 +300,7 @@ def output_bearing_life(dynamic_rating, equivalent_load, average_output_speed, l
     return result(_rotating_life(C, Pc, Nav, fw))
 
 
+@guarded
 def oscillating_bearing_life(dynamic_rating, equivalent_load, oscillations_per_minute, half_angle, load_factor=1.0):
     """Life of the output bearing in oscillating motion (equation 16).
 
@@ -333,6 +339,7 @@ def oscillating_bearing_life(dynamic_rating, equivalent_load, oscillations_per_m
     return result(_oscillating_life(C, Pc, n1, phi, fw))
 
 
+@guarded
 def static_equivalent_load(max_radial_load, max_axial_load, max_moment, pitch_diameter):
     """Static equivalent radial load on the output bearing (equation 17).
 
@@ -367,6 +374,7 @@ def static_equivalent_load(max_radial_load, max_axial_load, max_moment, pitch_di
     return result(_static_equivalent(Fr, Fa, M, dp))
 
 
+@guarded
 def static_safety_factor(static_rating, static_equivalent_load):
     """Static safety factor of the output bearing (equation 15).
 

@@ -16,7 +16,7 @@ import functools
 
 import numpy as np
 
-from ._validate import as_array, broadcast, choice, result
+from ._validate import as_array, broadcast, choice, guarded, result
 from .catalog import table
 from .errors import InvalidInputError, OutOfRangeError
 
@@ -30,6 +30,7 @@ def _ratio(R):
     return as_array("R", R, "1", "positive")
 
 
+@guarded
 def speed_ratio(R, fixed, input, output):
     """Output speed over input speed for a driving configuration (catalog p. 04-05).
 
@@ -69,6 +70,7 @@ def speed_ratio(R, fixed, input, output):
     return result(np.asarray(out))
 
 
+@guarded
 def differential_speed(R, *, wave_generator=None, flexspline=None, circular_spline=None):
     """Speed of the third element when two are driven: the differential arrangement (catalog p. 04-05,
     driving configurations).
@@ -112,6 +114,7 @@ def differential_speed(R, *, wave_generator=None, flexspline=None, circular_spli
     return result(out)
 
 
+@guarded
 def flexspline_teeth(R):
     """Number of flexspline teeth Zf = 2R (Zc - Zf = 2, R = Zf / (Zc - Zf); catalog p. 04, principle).
 
@@ -137,6 +140,7 @@ def flexspline_teeth(R):
     return int(Z) if Z.ndim == 0 else Z
 
 
+@guarded
 def circular_spline_teeth(R):
     """Number of circular spline teeth Zc = Zf + 2 = 2R + 2 (catalog p. 04, principle).
 
@@ -182,6 +186,7 @@ def _axial_force_terms(ratio: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return angle[row], coefficient[row]
 
 
+@guarded
 def axial_force(output_torque, size, ratio):
     """Maximum axial force on the wave generator (catalog p. 22).
 

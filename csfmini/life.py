@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validate import as_array, broadcast, phase_arrays, result
+from ._validate import as_array, broadcast, guarded, phase_arrays, result
 from .errors import DutyCycleError
 
 __all__ = [
@@ -73,6 +73,7 @@ def _phases(value_name: str | None, value, unit: str, speed, duration):
     return v, weight, moving, t
 
 
+@guarded
 def average_load_torque(torque, output_speed, duration):
     """Average load torque of a duty cycle: the cube mean weighted by |n|·t.
 
@@ -107,6 +108,7 @@ def average_load_torque(torque, output_speed, duration):
         return result(_finite_sum("average load torque (cube sum)", _cube_mean(T, w, W)))
 
 
+@guarded
 def average_output_speed(output_speed, duration):
     """Average output speed, pauses included (equation 12).
 
@@ -133,6 +135,7 @@ def average_output_speed(output_speed, duration):
     return result(W / t.sum(axis=-1))
 
 
+@guarded
 def wave_generator_life(rated_torque, average_torque, average_input_speed, rated_life=7000.0, rated_speed=2000.0):
     """Expected life of the wave generator bearing (equation 9).
 
@@ -171,6 +174,7 @@ def wave_generator_life(rated_torque, average_torque, average_input_speed, rated
     return result(_wave_generator_life(Tr, Tav, Nav, Ln, Nr))
 
 
+@guarded
 def momentary_torque_count(input_speed, duration):
     """Allowable number of momentary peak torques (equation 8), at most 1e4.
 

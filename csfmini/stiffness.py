@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ._validate import as_array, broadcast, result
+from ._validate import as_array, broadcast, guarded, result
 from .errors import InvalidInputError
 
 __all__ = ["torsion_angle", "torque_for_angle", "lost_motion", "natural_frequency"]
@@ -44,6 +44,7 @@ def _torsion(a, T1, T2, K1, K2, K3):
     return np.where(a <= T1, a / K1, np.where(a <= T2, theta1 + (a - T1) / K2, theta2 + (a - T2) / K3))
 
 
+@guarded
 def torsion_angle(torque, T1, T2, K1, K2, K3):
     """Torsion angle (windup) of the output under a torque, input locked (Tables 14-16).
 
@@ -76,6 +77,7 @@ def torsion_angle(torque, T1, T2, K1, K2, K3):
     return result(np.copysign(_torsion(np.abs(T), T1, T2, K1, K2, K3), T))
 
 
+@guarded
 def torque_for_angle(angle, T1, T2, K1, K2, K3):
     """Output torque that winds the gear up by a given angle: the inverse of :func:`torsion_angle`
     (the three-segment model of Tables 14-16).
@@ -108,6 +110,7 @@ def torque_for_angle(angle, T1, T2, K1, K2, K3):
     return result(np.copysign(T, th))
 
 
+@guarded
 def lost_motion(torque, T1, T2, K1, K2, K3, hysteresis=0.0, backlash=0.0):
     """Angular play of the output under a torque reversal ±T: the windup both ways and the backlash,
     never less than the hysteresis play at rest.
@@ -159,6 +162,7 @@ def _natural_frequency(K1, J):
     return np.sqrt(K1 / J) / (2.0 * np.pi)
 
 
+@guarded
 def natural_frequency(K1, load_inertia):
     """Natural frequency of a load inertia on the gear's torsional stiffness [Hz].
 
