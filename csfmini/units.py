@@ -5,7 +5,13 @@ as the catalog does. The catalog prints torques also in N·cm and in-lb, angles 
 arc-sec, loads in lbf, inertias in kg·cm² and stiffness in in-lb/arc-min; the factors below are
 exact (inch = 0.0254 m, pound-force = 4.4482216152605 N).
 
-Each function is vectorized: a scalar gives a float, an array gives an array.
+Each function is vectorized: a scalar gives a float, an array gives an array (a pandas Series stays
+a Series). Each checks its argument as every public function does: NaN, inf, an empty array, a
+string, a boolean, None or a complex number raises :class:`~csfmini.errors.InvalidInputError`
+naming the argument, and a result too large for a float (``to_inlb(1e308)``)
+:class:`~csfmini.errors.OutOfRangeError`. A :mod:`pint` quantity is converted through
+:func:`magnitude`: ``to_inlb(Q(20, "N*cm"))`` is 1.77 in-lb, ``from_inlb(Q(17.7, "inch*lbf"))`` is
+2.0 N·m (a quantity carries its unit), and one of the wrong dimension is refused by name.
 
 >>> round(float(to_inlb(1.0)), 4)
 8.8507
@@ -25,7 +31,7 @@ from typing import Any
 
 import numpy as np
 
-from .errors import InvalidInputError
+from .errors import CatalogError, InvalidInputError, OutOfRangeError
 
 __all__ = [
     "INCH", "LBF", "INLB", "ARCMIN", "ARCSEC",
@@ -45,15 +51,85 @@ NCM = 0.01  #: one newton-centimetre [N·m]
 KGCM2 = 1e-4  #: one kg·cm² [kg·m²]
 
 
-def _scale(value: Any, factor: float) -> Any:
-    out = np.multiply(value, factor)
+def _numbers(name: str, value: Any, unit: str | None, label: str) -> Any:
+    """``value`` checked: a finite number or non-empty array of finite numbers [``unit``].
+
+    A pint quantity is converted to ``unit`` first (:func:`magnitude`). Strings, bytes, booleans,
+    None, complex numbers, dates and integers too large for a float are refused by name, as are
+    NaN, inf and empty arrays. A numeric array or pandas object is returned as it came (so a
+    Series stays a Series); anything else as a float array. (csfmini._validate imports this
+    module, so the check lives here, with the same messages.)
+    """
+    raw = value if unit is None else magnitude(value, unit, name)
+    if isinstance(raw, np.ndarray) and raw.dtype.kind in "fiu":
+        arr = raw
+    else:
+        bad = InvalidInputError(f"{name} must be a number or an array of numbers [{label}], got {value!r}")
+        if isinstance(raw, (str, bytes, bool, np.bool_)) or raw is None:
+            raise bad
+        try:
+            probe = np.asarray(raw)
+            if isinstance(raw, (list, tuple)) and probe.dtype.kind == "f":  # [1.0, True] casts the bool
+                probe = np.asarray(raw, dtype=object)
+        except (TypeError, ValueError, OverflowError):
+            raise bad from None
+        if probe.dtype.kind not in "fiuO":
+            raise bad
+        if probe.dtype.kind == "O":
+            if any(isinstance(x, (str, bytes, bool, np.bool_, complex, np.complexfloating)) or x is None
+                   for x in probe.ravel()):
+                raise bad
+            try:
+                probe = probe.astype(float)
+            except (TypeError, ValueError, OverflowError):
+                raise bad from None
+        arr = probe
+        if not (getattr(getattr(raw, "dtype", None), "kind", "") in "fiu" and hasattr(raw, "__array_ufunc__")):
+            raw = arr  # a list or a scalar: computed as a float array
+    if arr.size == 0:
+        raise InvalidInputError(f"{name} must not be empty [{label}], got {value!r}")
+    if arr.dtype.kind == "f":
+        arr = np.asarray(arr)
+        finite = np.isfinite(arr)
+        if not finite.all():
+            if arr.ndim == 0:
+                where = repr(float(arr))
+            else:
+                index = np.unravel_index(int(np.argmax(~finite)), arr.shape)
+                where = f"{float(arr[index])!r} at index {index[0] if len(index) == 1 else index}"
+            raise InvalidInputError(f"{name} must be finite [{label}], got {where}")
+    return raw
+
+
+def _finish(out: Any, name: str, value: Any, unit: str, to: str) -> Any:
+    """0-d as a float; a result that overflows a float (finite input, infinite output) refused."""
+    if not np.isfinite(np.asarray(out, dtype=float)).all():
+        raise OutOfRangeError(
+            f"{name} {value!r} [{unit}] is too large to convert to {to}: the result overflows a float "
+            f"(largest {np.finfo(float).max:.4g})"
+        )
     return float(out) if np.ndim(out) == 0 else out
 
 
-def _divide(value: Any, divisor: float) -> Any:
-    """Division by an exact power of ten gives the nearest double (9 mm -> 0.009 m, not 0.009000000000000001)."""
-    out = np.divide(value, divisor)
-    return float(out) if np.ndim(out) == 0 else out
+def _scale(value: Any, factor: float, name: str, unit: str, to: str, si: bool = True) -> Any:
+    """``value`` [``unit``] times ``factor`` [-> ``to``], checked. ``si``: ``unit`` is a key of
+    :func:`magnitude` (a ``to_*`` function: a quantity is converted to it first); else ``to`` is,
+    and a quantity given to the ``from_*`` function carries its own unit: it goes to SI directly."""
+    if not si and _is_quantity(value):
+        return _finish(_numbers(name, value, to, to), name, value, unit, to)
+    checked = _numbers(name, value, unit if si else None, unit)
+    with np.errstate(over="ignore"):
+        out = np.multiply(checked, factor)
+    return _finish(out, name, value, unit, to)
+
+
+def _divide(value: Any, divisor: float, name: str, unit: str, to: str) -> Any:
+    """``value`` [``unit``, a display unit] to SI [``to``]. Division by an exact power of ten gives the nearest double (9 mm -> 0.009 m, not 0.009000000000000001)."""
+    if _is_quantity(value):
+        return _finish(_numbers(name, value, to, to), name, value, unit, to)
+    with np.errstate(over="ignore", under="ignore"):
+        out = np.divide(_numbers(name, value, None, unit), divisor)
+    return _finish(out, name, value, unit, to)
 
 
 def to_inlb(torque):
@@ -74,7 +150,7 @@ def to_inlb(torque):
     >>> round(to_inlb(7.8))  # Table 2: CSF-14-100 rated torque 7.8 N·m = 69 in-lb
     69
     """
-    return _scale(torque, 1.0 / INLB)
+    return _scale(torque, 1.0 / INLB, "torque", "N*m", "in-lb")
 
 
 def from_inlb(torque):
@@ -95,7 +171,7 @@ def from_inlb(torque):
     >>> round(from_inlb(17.70), 3)  # Table 21: 17.70 in-lb = 2 N·m
     2.0
     """
-    return _scale(torque, INLB)
+    return _scale(torque, INLB, "torque", "in-lb", "N*m", si=False)
 
 
 def to_Ncm(torque):
@@ -116,7 +192,7 @@ def to_Ncm(torque):
     >>> to_Ncm(0.025)  # CSF-14-100 starting torque 2.5 N·cm
     2.5
     """
-    return _scale(torque, 1.0 / NCM)
+    return _scale(torque, 1.0 / NCM, "torque", "N*m", "N*cm")
 
 
 def from_Ncm(torque):
@@ -137,7 +213,7 @@ def from_Ncm(torque):
     >>> from_Ncm(1.33)  # compensation table, CSF-14-30
     0.0133
     """
-    return _divide(torque, 100.0)
+    return _divide(torque, 100.0, "torque", "N*cm", "N*m")
 
 
 def to_arcmin(angle):
@@ -158,7 +234,7 @@ def to_arcmin(angle):
     >>> round(to_arcmin(8.7e-4), 2)  # Table 17: 8.7e-4 rad = 3 arc-min
     2.99
     """
-    return _scale(angle, 1.0 / ARCMIN)
+    return _scale(angle, 1.0 / ARCMIN, "angle", "rad", "arc-min")
 
 
 def from_arcmin(angle):
@@ -179,7 +255,7 @@ def from_arcmin(angle):
     >>> round(from_arcmin(1.5) * 1e4, 3)  # positioning accuracy 1.5 arc-min
     4.363
     """
-    return _scale(angle, ARCMIN)
+    return _scale(angle, ARCMIN, "angle", "arc-min", "rad", si=False)
 
 
 def to_arcsec(angle):
@@ -200,7 +276,7 @@ def to_arcsec(angle):
     >>> round(to_arcsec(8.7e-5), 1)  # Table 18: 8.7e-5 rad = 18 arc-sec
     17.9
     """
-    return _scale(angle, 1.0 / ARCSEC)
+    return _scale(angle, 1.0 / ARCSEC, "angle", "rad", "arc-sec")
 
 
 def from_arcsec(angle):
@@ -221,7 +297,7 @@ def from_arcsec(angle):
     >>> round(from_arcsec(59) * 1e5, 1)  # Table 18: 59 arc-sec
     28.6
     """
-    return _scale(angle, ARCSEC)
+    return _scale(angle, ARCSEC, "angle", "arc-sec", "rad", si=False)
 
 
 def to_lbf(force):
@@ -242,7 +318,7 @@ def to_lbf(force):
     >>> round(to_lbf(90.0), 1)  # Table 13: 90 N = 20.2 lb
     20.2
     """
-    return _scale(force, 1.0 / LBF)
+    return _scale(force, 1.0 / LBF, "force", "N", "lbf")
 
 
 def from_lbf(force):
@@ -263,7 +339,7 @@ def from_lbf(force):
     >>> round(from_lbf(607))  # Table 20: 6900ZZ Cr 607 lb = 2700 N
     2700
     """
-    return _scale(force, LBF)
+    return _scale(force, LBF, "force", "lbf", "N", si=False)
 
 
 def to_kgcm2(inertia):
@@ -284,7 +360,7 @@ def to_kgcm2(inertia):
     >>> to_kgcm2(3.3e-6)  # Table 2: CSF-14 1U, 3.3e-2 kg·cm²
     0.033
     """
-    return _scale(inertia, 1.0 / KGCM2)
+    return _scale(inertia, 1.0 / KGCM2, "inertia", "kg*m^2", "kg*cm^2")
 
 
 def from_kgcm2(inertia):
@@ -305,7 +381,7 @@ def from_kgcm2(inertia):
     >>> from_kgcm2(2.5e-4)  # Table 2: CSF-5
     2.5e-08
     """
-    return _divide(inertia, 1e4)
+    return _divide(inertia, 1e4, "inertia", "kg*cm^2", "kg*m^2")
 
 
 def to_inlb_per_arcmin(stiffness):
@@ -326,7 +402,7 @@ def to_inlb_per_arcmin(stiffness):
     >>> round(to_inlb_per_arcmin(2860.0), 3)  # Table 15: 0.286e4 N·m/rad = 7.365 in-lb/arc-min
     7.363
     """
-    return _scale(stiffness, ARCMIN / INLB)
+    return _scale(stiffness, ARCMIN / INLB, "stiffness", "N*m/rad", "in-lb/arc-min")
 
 
 def from_inlb_per_arcmin(stiffness):
@@ -347,7 +423,7 @@ def from_inlb_per_arcmin(stiffness):
     >>> round(from_inlb_per_arcmin(34.4), -1)  # Table 13: CSF-14 Km 34.4 in-lb/arc-min (printed 1.34e4 N·m/rad)
     13360.0
     """
-    return _scale(stiffness, INLB / ARCMIN)
+    return _scale(stiffness, INLB / ARCMIN, "stiffness", "in-lb/arc-min", "N*m/rad", si=False)
 
 
 def to_mm(length):
@@ -368,7 +444,7 @@ def to_mm(length):
     >>> to_mm(0.0275)  # Table 13: CSF-11 pitch circle 27.5 mm
     27.5
     """
-    return _scale(length, 1e3)
+    return _scale(length, 1e3, "length", "m", "mm")
 
 
 def from_mm(length):
@@ -389,7 +465,7 @@ def from_mm(length):
     >>> from_mm(11.4)  # Table 13: CSF-14 offset R
     0.0114
     """
-    return _divide(length, 1000.0)
+    return _divide(length, 1000.0, "length", "mm", "m")
 
 
 # Units that csfmini's functions take: the name the code uses -> (pint expression, what it measures).
@@ -522,6 +598,8 @@ def magnitude(value: Any, unit: str, name: str | None = None) -> Any:
     InvalidInputError
         When a quantity has the wrong dimension, naming the argument and the unit expected
         (``speed must be a speed [r/min], got 3 meter``).
+    CatalogError
+        When ``unit`` is not one of the units above (a ``KeyError``; the message lists them).
 
     Examples
     --------
@@ -535,8 +613,8 @@ def magnitude(value: Any, unit: str, name: str | None = None) -> Any:
     ...
     csfmini.errors.InvalidInputError: speed must be a speed [r/min], got 3 meter (dimension [length], expected 1 / [time])
     """
-    if unit not in _PINT_UNITS:
-        raise KeyError(f"unit {unit!r} is not one csfmini converts to; valid: {', '.join(_PINT_UNITS)}")
+    if not isinstance(unit, str) or unit not in _PINT_UNITS:
+        raise CatalogError(f"unit {unit!r} is not one csfmini converts to; valid: {', '.join(_PINT_UNITS)}")
     if _is_quantity(value):
         return _convert(value, unit, name)
     if isinstance(value, (list, tuple)) and any(hasattr(t, "_REGISTRY") for t in set(map(type, value))):
