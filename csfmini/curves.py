@@ -207,11 +207,23 @@ def blocks(n: int) -> list[slice]:
     n : int
         Number of points.
 
+    Returns
+    -------
+    list of slice
+        Consecutive slices, each at most :data:`BLOCK` long.
+
+    Raises
+    ------
+    InvalidInputError
+        When ``n`` is not a non-negative integer (a boolean, a float or a negative number).
+
     Examples
     --------
     >>> blocks(BLOCK + 1)
     [slice(0, 16384, None), slice(16384, 16385, None)]
     """
+    if isinstance(n, (bool, np.bool_)) or not isinstance(n, (int, np.integer)) or n < 0:
+        raise InvalidInputError(f"n must be a non-negative integer (a number of points), got {n!r}")
     return [slice(s, min(s + BLOCK, n)) for s in range(0, n, BLOCK)] or [slice(0, 0)]
 
 

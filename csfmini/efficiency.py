@@ -37,7 +37,7 @@ import math
 
 import numpy as np
 
-from ._validate import as_array, broadcast, choice, in_range, result
+from ._validate import as_array, broadcast, choice, guarded, in_range, result
 from .curves import Curve, CurveFamily, CurveValue, FamilyStack, Work, blocks, curve_dir, read_curve, scratch
 from .errors import CatalogError, OutOfRangeError
 from .variants import check_variant, variant_table
@@ -50,6 +50,7 @@ _TWO_PI_60 = 2.0 * math.pi / 60.0
 LOW_SPEED = ("raise", "conservative")
 
 
+@guarded
 def torque_ratio(load_torque, rated_torque):
     """Torque ratio α = load torque / rated torque (catalog efficiency example).
 
@@ -64,6 +65,12 @@ def torque_ratio(load_torque, rated_torque):
     -------
     float or numpy.ndarray
         α.
+
+    Raises
+    ------
+    OutOfRangeError
+        When α does not fit a float (``torque_ratio(1e308, 1e-3)``), instead of an inf and a
+        RuntimeWarning.
 
     Examples
     --------
