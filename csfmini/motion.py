@@ -24,7 +24,7 @@ import numpy as np
 import pandas as pd
 
 from ._validate import as_array, choice, result
-from .errors import InvalidInputError
+from .errors import InvalidInputError, OutOfRangeError
 
 __all__ = ["MotionError", "MotionProfile", "MotionPhases", "SHAPES", "phases_from_motion", "phase_peak_speed", "brake_stop"]
 
@@ -44,17 +44,6 @@ def _scalar(name: str, value: Any, unit: str, sign: str = "any") -> float:
     if arr.ndim != 0:
         raise MotionError(f"{name} must be one number [{unit}], got an array of shape {arr.shape}")
     return float(arr)
-
-
-def _plain(name: str, value: Any, unit: str) -> float:
-    """A number >= 0 in a unit that csfmini.units does not convert (no pint quantity)."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise MotionError(f"{name} must be one number [{unit}], got {value!r}") from None
-    if not math.isfinite(x) or x < 0:
-        raise MotionError(f"{name} must be finite and >= 0 [{unit}], got {x!r}")
-    return x
 
 
 def _positive_time(name: str, value: Any, *, zero_ok: bool = False) -> float:
@@ -542,7 +531,9 @@ class MotionPhases(NamedTuple):
 def _torque_model(load_inertia, friction_torque, viscous_friction, gravity_torque, gravity_angle, external_torque):
     J = _scalar("load_inertia", load_inertia, "kg*m^2", "nonnegative")
     f = _scalar("friction_torque", friction_torque, "N*m", "nonnegative")
-    c = _plain("viscous_friction", viscous_friction, "N·m·s/rad")
+    c = _scalar("viscous_friction", viscous_friction, "N*m*s/rad")  # a number (or a pint quantity), finite
+    if c < 0:
+        raise MotionError(f"viscous_friction must be finite and >= 0 [N·m·s/rad], got {c!r}")
     g = _scalar("gravity_torque", gravity_torque, "N*m")
     phi = _scalar("gravity_angle", gravity_angle, "rad")
     if callable(external_torque):
@@ -800,6 +791,13 @@ def phase_peak_speed(speed, duration, acceleration):
     float or numpy.ndarray
         [r/min], one per phase.
 
+    Raises
+    ------
+    InvalidInputError
+        For NaN or infinite values, a negative duration, shapes that do not broadcast.
+    OutOfRangeError
+        When the peak speed overflows a float (``phase_peak_speed(1, 1e308, 1e308)``).
+
     Examples
     --------
     A ramp from rest to 300 r/min (31.42 rad/s) in 0.1 s averages 150 r/min:
@@ -815,7 +813,16 @@ def phase_peak_speed(speed, duration, acceleration):
     except ValueError:
         raise InvalidInputError(f"speed, duration and acceleration cannot be broadcast together: shapes "
                                 f"{np.shape(n)}, {np.shape(t)}, {np.shape(a)}") from None
-    return result(_phase_peak_speed(n, t, a))
+    with np.errstate(over="ignore", invalid="ignore"):
+        peak = _phase_peak_speed(n, t, a)
+    bad = ~np.isfinite(peak)
+    if bad.any():
+        i = int(np.argmax(bad.ravel()))
+        raise OutOfRangeError(
+            f"phase_peak_speed: the result overflows (is not a finite float) for speed {float(n.ravel()[i])!r} r/min, "
+            f"duration {float(t.ravel()[i])!r} s, acceleration {float(a.ravel()[i])!r} rad/s² (phase {i}): "
+            f"give the values of a real machine")
+    return result(peak)
 
 
 def _phase_peak_speed(speed, duration, acceleration):
