@@ -40,13 +40,14 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass, field
+from collections.abc import Mapping
 from typing import Any
 
 import numpy as np
 import pandas as pd
 
 from . import efficiency as _efficiency
-from ._validate import as_array, in_range, result
+from ._validate import as_array, guarded, in_range, result
 from .catalog import table
 from .errors import InvalidInputError, OutOfRangeError
 from .variants import FAMILY, RATIOS, SIZES, check_variant
@@ -179,15 +180,25 @@ def _input_torque_band(cs, v, T, n, temp, light):
     return nominal, pessimistic
 
 
-def _gear_input_torque(size, ratio, torque, input_speed, efficiency, ambient_temperature, data_dir):
+def _temperature(ambient_temperature) -> float:
+    """The ambient temperature, one finite number [°C] (checked even when a fixed efficiency leaves it unused)."""
+    temp = as_array("ambient_temperature", ambient_temperature, "degC")
+    if temp.ndim != 0:
+        raise InvalidInputError(f"ambient_temperature must be one number [°C], got an array of shape {temp.shape}")
+    return float(temp)
+
+
+def _gear_input_torque(size, ratio, torque, input_speed, duration, efficiency, ambient_temperature, data_dir):
     """|T_out| -> gear input torque (nominal, pessimistic) [N·m] of shape (V, P), and a note per variant.
 
     With the curves: input speeds below their range are taken at its lowest speed (the input
     torque rises with speed), output torques below the Ke curve's range (α < α_min) as the larger
     of the input torque at α_min·Tr and the no-load running torque; input speeds above the range
-    give NaN.
+    give NaN (the note names the curves' range; phases of 0 s among them are left out of the
+    figures by :func:`_figures`, and the note says so).
     """
     V, P = len(size), len(torque)
+    temp = _temperature(ambient_temperature)
     R = ratio.astype(float)[:, None]
     T = np.abs(torque)
     if efficiency is not None:
@@ -197,10 +208,7 @@ def _gear_input_torque(size, ratio, torque, input_speed, efficiency, ambient_tem
         return out, out, [f"fixed efficiency {efficiency:g}, no no-load running torque"] * V
     cs, ranges, a_min = _curves(data_dir)
     lo, hi = ranges["input_speed"]
-    temp = as_array("ambient_temperature", ambient_temperature, "degC")
-    if temp.ndim != 0:
-        raise InvalidInputError(f"ambient_temperature must be one number [°C], got an array of shape {temp.shape}")
-    temp = float(in_range("ambient_temperature", temp, "°C", *ranges["ambient_temperature"]))
+    temp = float(in_range("ambient_temperature", np.asarray(temp), "°C", *ranges["ambient_temperature"]))
     v, inverse = _variant_rows(cs, tuple(size.tolist()), tuple(ratio.tolist()))
     first = np.unique(inverse, return_index=True)[1]  # one variant per pair
     U = len(v)
@@ -217,14 +225,21 @@ def _gear_input_torque(size, ratio, torque, input_speed, efficiency, ambient_tem
     nominal[above] = np.nan
     pessimistic[above] = np.nan
     source = cs.efficiency_source()
-    keys = list(zip(above.any(axis=1).tolist(), below.any(axis=1).tolist(), light.any(axis=1).tolist(),
-                    np.where(above, n, 0.0).max(axis=1).tolist()))
+    live = duration > 0
+    live_above, dead_above = above & live, above & ~live
+    keys = list(zip(live_above.any(axis=1).tolist(), below.any(axis=1).tolist(), light.any(axis=1).tolist(),
+                    np.where(live_above, n, 0.0).max(axis=1).tolist(), dead_above.any(axis=1).tolist(),
+                    np.where(dead_above, n, 0.0).max(axis=1).tolist()))
     made = {}
     for key in set(keys):
         parts = [f"efficiency and no-load torque from the curves ({source}) at the phases' average input speeds; "
                  "pessimistic: efficiency - u, no-load torque + u"]
         if key[0]:
-            parts.append(f"input speed {key[3]:.0f} r/min is above the curves' {hi:g} r/min: motor torque unavailable (NaN)")
+            parts.append(f"input speed {key[3]:.0f} r/min is above the curves' {hi:g} r/min (their input speed range "
+                         f"is {lo:g}-{hi:g} r/min): motor torque unavailable (NaN)")
+        if key[4]:
+            parts.append(f"phases of 0 s at input speeds above the curves' input speed range {lo:g}-{hi:g} r/min "
+                         f"(up to {key[5]:.0f} r/min) have no motor torque and are left out of the rms and peak torque")
         if key[1]:
             parts.append(f"input speeds below {lo:g} r/min taken at {lo:g} r/min (conservative)")
         if key[2]:
@@ -246,7 +261,7 @@ def _kernel(size, ratio, gear_inertia, torque, speed, duration, acceleration, mo
         # the largest speed within a phase of constant acceleration: its average + |α| t / 2 (motion.phase_peak_speed)
         peak_speed = (np.abs(speed) + np.abs(acceleration) * duration / 2 / RPM)[None, :] * R
     _finite("motor speed or inertia torque", n_in, inertial, peak_speed)
-    Tg, Tg_p, notes = _gear_input_torque(size, ratio, torque, n_in, efficiency, ambient_temperature, data_dir)
+    Tg, Tg_p, notes = _gear_input_torque(size, ratio, torque, n_in, duration, efficiency, ambient_temperature, data_dir)
     s = np.where(torque != 0, np.sign(torque), np.where(speed != 0, np.sign(speed), 1.0))[None, :]
     with np.errstate(over="ignore", invalid="ignore"):
         Tm = s * Tg + inertial
@@ -264,9 +279,13 @@ def _finite(what: str, *arrays) -> None:
 
 
 def _figures(Tm, Tm_p, peak_speed, duration) -> dict[str, np.ndarray]:
+    """rms, peak torque and top speed of (V, P) phase arrays. A phase of 0 s whose torque is
+    unavailable (NaN: above the curves' speeds) is left out of the torques: it lasts no time, so
+    it neither adds to the rms nor loads the motor; its speed still counts for the top speed."""
     total = duration.sum()
     out = {}
     for suffix, T in (("", Tm), ("_pessimistic", Tm_p)):
+        T = np.where((duration > 0) | ~np.isnan(T), T, 0.0)
         with np.errstate(over="ignore", under="ignore", invalid="ignore"):
             square = T * T * duration
             rms = np.sqrt(square.sum(axis=-1) / total)
@@ -331,7 +350,8 @@ def motor_figures(size, ratio, gear_inertia, torque, speed, duration, accelerati
     efficiency : float, optional
         A fixed efficiency in (0, 1] instead of the curves and the no-load torque.
     ambient_temperature : float, optional
-        Ambient temperature for the curves [°C].
+        Ambient temperature for the curves [°C]; one finite number, checked also with a fixed
+        efficiency (which does not use it).
     data_dir : path, optional
         User curve data (see :func:`csfmini.curves.curve_dir`).
 
@@ -340,8 +360,9 @@ def motor_figures(size, ratio, gear_inertia, torque, speed, duration, accelerati
     dict
         (V,) arrays ``rms_torque``, ``peak_torque`` [N·m], ``max_speed`` [r/min], each also as
         ``..._pessimistic`` (the curves' pessimistic end; equal to the nominal with a fixed
-        efficiency); NaN where a phase's input speed is above the curves; ``note``: a list of
-        V strings.
+        efficiency); NaN where a phase that lasts (duration > 0) has an input speed above the
+        curves (phases of 0 s there are left out of the torques); ``note``: a list of V strings,
+        naming the curves' input speed range when a phase lies above it.
 
     Examples
     --------
@@ -371,6 +392,7 @@ def motor_figures(size, ratio, gear_inertia, torque, speed, duration, accelerati
     return out
 
 
+@guarded
 def inertia_ratio(load_inertia, ratio, gear_inertia, motor_inertia=0.0):
     """Load-to-motor inertia ratio J_load / (R² · (J_motor + J_gear)), the motor sizing rule of thumb.
 
@@ -389,6 +411,13 @@ def inertia_ratio(load_inertia, ratio, gear_inertia, motor_inertia=0.0):
     -------
     float or numpy.ndarray
         The ratio (dimensionless).
+
+    Raises
+    ------
+    InvalidInputError
+        For NaN, infinite or negative inertias, a ratio <= 0, J_motor + J_gear = 0.
+    OutOfRangeError
+        When the ratio overflows a float (``inertia_ratio(1, 100, 5e-324, 0)``).
 
     Examples
     --------
@@ -420,7 +449,8 @@ def motor_margins(motor: Motor, figures: dict) -> dict[str, np.ndarray]:
     motor : Motor
         The motor's limits.
     figures : dict
-        The result of :func:`motor_figures` (or :meth:`MotorDuty.figures`).
+        The result of :func:`motor_figures` (or :meth:`MotorDuty.figures`): at least the keys
+        ``rms_torque_pessimistic``, ``peak_torque_pessimistic`` [N·m], ``max_speed_pessimistic`` [r/min].
 
     Returns
     -------
@@ -436,6 +466,13 @@ def motor_margins(motor: Motor, figures: dict) -> dict[str, np.ndarray]:
     """
     if not isinstance(motor, Motor):
         raise InvalidInputError(f"motor must be a csfmini.Motor, got {type(motor).__name__}")
+    needed = ("rms_torque_pessimistic", "peak_torque_pessimistic", "max_speed_pessimistic")
+    mapping = isinstance(figures, Mapping)
+    missing = [k for k in needed if not mapping or k not in figures]
+    if missing:
+        got = sorted(map(str, figures)) if mapping else type(figures).__name__
+        raise InvalidInputError(f"figures must be the dict of motor_figures() (or MotorDuty.figures()) with the keys "
+                                f"{', '.join(needed)}; missing {', '.join(missing)} (got {got})")
     with np.errstate(divide="ignore", invalid="ignore"):
         return {"motor_rms_torque": motor.rated_torque / np.asarray(figures["rms_torque_pessimistic"]) - 1.0,
                 "motor_peak_torque": motor.peak_torque / np.asarray(figures["peak_torque_pessimistic"]) - 1.0,
