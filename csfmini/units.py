@@ -51,6 +51,12 @@ NCM = 0.01  #: one newton-centimetre [N·m]
 KGCM2 = 1e-4  #: one kg·cm² [kg·m²]
 
 
+def _show(value: Any) -> str:
+    """repr of a value for a message, cut to 80 characters (a 400-digit integer, a long list)."""
+    text = repr(value)
+    return text if len(text) <= 80 else text[:60] + f"... ({len(text)} characters)"
+
+
 def _numbers(name: str, value: Any, unit: str | None, label: str) -> Any:
     """``value`` checked: a finite number or non-empty array of finite numbers [``unit``].
 
@@ -64,7 +70,7 @@ def _numbers(name: str, value: Any, unit: str | None, label: str) -> Any:
     if isinstance(raw, np.ndarray) and raw.dtype.kind in "fiu":
         arr = raw
     else:
-        bad = InvalidInputError(f"{name} must be a number or an array of numbers [{label}], got {value!r}")
+        bad = InvalidInputError(f"{name} must be a number or an array of numbers [{label}], got {_show(value)}")
         if isinstance(raw, (str, bytes, bool, np.bool_)) or raw is None:
             raise bad
         try:
@@ -87,7 +93,7 @@ def _numbers(name: str, value: Any, unit: str | None, label: str) -> Any:
         if not (getattr(getattr(raw, "dtype", None), "kind", "") in "fiu" and hasattr(raw, "__array_ufunc__")):
             raw = arr  # a list or a scalar: computed as a float array
     if arr.size == 0:
-        raise InvalidInputError(f"{name} must not be empty [{label}], got {value!r}")
+        raise InvalidInputError(f"{name} must not be empty [{label}], got {_show(value)}")
     if arr.dtype.kind == "f":
         arr = np.asarray(arr)
         finite = np.isfinite(arr)
@@ -105,7 +111,7 @@ def _finish(out: Any, name: str, value: Any, unit: str, to: str) -> Any:
     """0-d as a float; a result that overflows a float (finite input, infinite output) refused."""
     if not np.isfinite(np.asarray(out, dtype=float)).all():
         raise OutOfRangeError(
-            f"{name} {value!r} [{unit}] is too large to convert to {to}: the result overflows a float "
+            f"{name} {_show(value)} [{unit}] is too large to convert to {to}: the result overflows a float "
             f"(largest {np.finfo(float).max:.4g})"
         )
     return float(out) if np.ndim(out) == 0 else out
