@@ -146,7 +146,7 @@ def _read(name: str) -> tuple[dict[str, list[str]], str]:
 
 def _check_name(name: str) -> None:
     names = table_names()
-    if name not in names and name != "errata":
+    if not isinstance(name, str) or (name not in names and name != "errata"):
         raise CatalogError(
             f"no table named {name!r}; valid names: {', '.join(names)} (and 'errata')"
         )

@@ -331,13 +331,32 @@ class DutyBatch:
         if oscillation is not None:
             if not has.any():
                 raise DutyCycleError("oscillation is given but no bearing loads: give radial_load and/or axial_load")
-            osc[:] = np.atleast_2d(as_array("oscillation", oscillation, "1", "positive"))
+            given = np.atleast_2d(as_array("oscillation", oscillation, "1", "positive"))
+            if given.ndim != 2 or given.shape[-1] != 2 or given.shape[0] not in (1, D):
+                raise InvalidInputError(f"oscillation must have shape (D, 2) or (1, 2): oscillations per minute, half "
+                                        f"angle [degrees]; got shape {given.shape} for D = {D}")
+            osc[:] = given
             if (osc[:, 1] > 180).any():
                 raise DutyCycleError(f"oscillation half_angle must lie in (0, 180] degrees, got {float(osc[:, 1].max())!r}")
         return cls(T, n, t, Fr, Fa, arms["radial_arm"], arms["axial_arm"], has, mom, osc, None)
 
     def scaled(self, factor: float) -> "DutyBatch":
-        """The batch with every torque and speed (momentary event included) times ``factor``."""
+        """The batch with every torque and speed (momentary event included) times ``factor``.
+
+        Parameters
+        ----------
+        factor : float
+            The service factor, > 0.
+
+        Examples
+        --------
+        >>> DutyBatch.from_arrays([[2.0]], [[10.0]], [[1.0]]).scaled(1.5).torque.tolist()
+        [[3.0]]
+        """
+        arr = as_array("factor", factor, "1", "positive")
+        if arr.ndim != 0:
+            raise InvalidInputError(f"factor must be one number, got an array of shape {arr.shape}")
+        factor = float(arr)
         if factor == 1.0:
             return self
         mom = self.momentary.copy()
@@ -517,6 +536,9 @@ def _motor_checks(out, b, spec, o, row) -> None:
         rms[i] = fig["rms_torque_pessimistic" if pessimistic else "rms_torque"]
         pk[i] = fig["peak_torque_pessimistic" if pessimistic else "peak_torque"]
         top[i] = fig["max_speed"]
+        notes = fig.get("note")
+        if notes is not None and D == 1:
+            out["_motor_notes"] = list(notes)
     yes = np.array([[True]])
     out["motor_speed"] = (top, np.array([[o.motor.max_speed]]), yes)  # the peak within the phases
     out["motor_rms_torque"] = (rms, np.array([[o.motor.rated_torque]]), yes)
@@ -616,10 +638,11 @@ class CheckReport:
         return f"<p><b>{html.escape(self.code)}</b>: {verdict}</p><ul>{items}</ul>{self.table.to_html()}"
 
 
-def _explain(c: Check, value: float, limit: float, m: float) -> str:
+def _explain(c: Check, value: float, limit: float, m: float, note: str = "") -> str:
     unit = f" {c.unit}" if c.unit not in ("", "–") else ""
     if np.isnan(m):
-        return f"{c.value}: the catalog gives no value for this variant ({c.limit} {limit:.4g}{unit}): margin n/a, fails"
+        why = note or "the catalog gives no value for this variant"
+        return f"{c.value}: {why} ({c.limit} {limit:.4g}{unit}): margin n/a, fails"
     if c.upper:
         text = f"{c.value} {value:.4g}{unit} exceeds the {c.limit}, {limit:.4g}{unit}: margin {100 * m:.1f} %"
     else:
@@ -674,7 +697,8 @@ def check(gear, duty: DutyCycle, options: SelectionOptions | None = None, **over
         rows.append(dict(check=c.name, value=value, limit=limit, unit=c.unit, margin=m, holds=ok,
                          compares=f"{c.value} vs {c.limit}", remark=c.remark))
         if ok is False:
-            explanations.append(_explain(c, value, limit, m))
+            note = results.get("_motor_notes", [""])[0] if c.name.startswith("motor_") else ""
+            explanations.append(_explain(c, value, limit, m, note))
     table = pd.DataFrame(rows).set_index("check")
     table["holds"] = table["holds"].astype("boolean")
     passes = not explanations

@@ -29,7 +29,7 @@ from .checks import CheckReport, check as _check
 from . import efficiency as _efficiency
 from . import motor as _motor
 from .curves import Curve, CurveValue, curve_data
-from .errors import CatalogError, CurveUnavailableError, InvalidCodeError, ModelRequiredError
+from .errors import CatalogError, CurveUnavailableError, InvalidCodeError, InvalidInputError, ModelRequiredError
 from .options import SelectionOptions
 from .stiffness import _natural_frequency, lost_motion, torsion_angle
 from .variants import FAMILY as _FAMILY
@@ -59,6 +59,12 @@ class Stiffness:
     K2: float
     K3: float
 
+    def __post_init__(self):
+        for name, unit in (("T1", "N*m"), ("T2", "N*m"), ("K1", "N*m/rad"), ("K2", "N*m/rad"), ("K3", "N*m/rad")):
+            object.__setattr__(self, name, _scalar(name, getattr(self, name), unit, "positive"))
+        if self.T2 <= self.T1:
+            raise InvalidInputError(f"T2 must be greater than T1, got T1={self.T1} N·m, T2={self.T2} N·m")
+
     @property
     def theta1(self) -> float:
         """Torsion angle at T1 [rad]: T1 / K1."""
@@ -83,6 +89,16 @@ class OutputBearing:
     allowable_radial_load: float | None  #: at the middle of the output shaft [N]; None for the 2XH-F (no shaft)
     allowable_axial_load: float  #: [N]
 
+    def __post_init__(self):
+        for name, unit, sign in (("pitch_diameter", "m", "positive"), ("offset", "m", "nonnegative"),
+                                 ("dynamic_rating", "N", "positive"), ("static_rating", "N", "positive"),
+                                 ("allowable_moment", "N*m", "positive"), ("moment_stiffness", "N*m/rad", "positive"),
+                                 ("allowable_axial_load", "N", "positive")):
+            object.__setattr__(self, name, _scalar(name, getattr(self, name), unit, sign))
+        if self.allowable_radial_load is not None:
+            object.__setattr__(self, "allowable_radial_load",
+                               _scalar("allowable_radial_load", self.allowable_radial_load, "N", "positive"))
+
 
 @dataclass(frozen=True)
 class InputBearing:
@@ -91,6 +107,26 @@ class InputBearing:
     designation: str
     dynamic_rating: float  #: Cr [N]
     static_rating: float  #: Cor [N]
+
+    def __post_init__(self):
+        if not isinstance(self.designation, str) or not self.designation:
+            raise InvalidInputError(f"designation must be a bearing designation (text), got {self.designation!r}")
+        for name in ("dynamic_rating", "static_rating"):
+            object.__setattr__(self, name, _scalar(name, getattr(self, name), "N", "positive"))
+
+
+def _mm_or_nan(values: np.ndarray) -> np.ndarray:
+    """Table cells in mm to m, keeping NaN where the catalog prints no value."""
+    blank = np.isnan(values)
+    return np.where(blank, np.nan, units.from_mm(np.where(blank, 0.0, values)))
+
+
+def _scalar(name: str, value, unit: str, sign: str = "any") -> float:
+    """One number (not an array) [unit], validated."""
+    arr = as_array(name, value, unit, sign)
+    if arr.ndim != 0:
+        raise InvalidInputError(f"{name} must be one number [{unit}], got an array of shape {arr.shape}")
+    return float(arr)
 
 
 def _valid(values: Iterable) -> str:
@@ -132,6 +168,8 @@ class Gear:
 
     def __post_init__(self):
         check_variant(self.size, self.ratio, self.model)
+        object.__setattr__(self, "size", int(self.size))  # 5.0 is size 5: the code reads CSF-5-...
+        object.__setattr__(self, "ratio", int(self.ratio))
 
     # -- identity -------------------------------------------------------------------------
     @property
@@ -408,7 +446,7 @@ class Gear:
         return pd.DataFrame({
             "item": t["item"].to_numpy(),
             "tolerance": units.from_mm(t["tolerance_mm"].to_numpy(dtype=float)),
-            "tolerance_no_oldham": units.from_mm(t["tolerance_no_oldham_mm"].to_numpy(dtype=float)),
+            "tolerance_no_oldham": _mm_or_nan(t["tolerance_no_oldham_mm"].to_numpy(dtype=float)),
         }, index=pd.Index(t["symbol"].to_numpy(), name="symbol"))
 
     def positioning_budget(self, torque: float, *, oldham: bool = True) -> pd.Series:
@@ -442,6 +480,9 @@ class Gear:
         >>> round(units.to_arcmin(b["lost_motion"]), 2), round(units.to_arcmin(b["rest_play"]), 2)
         (9.05, 1.6)
         """
+        torque = _scalar("torque", torque, "N*m")
+        if not isinstance(oldham, (bool, np.bool_)):
+            raise InvalidInputError(f"oldham must be True or False, got {oldham!r}")
         s = self.stiffness
         if oldham:
             try:
@@ -619,7 +660,7 @@ class Gear:
         {'case': False, 'output_flange': True}
         """
 
-        T = abs(float(as_array("torque", torque, "N*m")))
+        T = abs(_scalar("torque", torque, "N*m"))
         b = self.bolts
         margin = np.where(T > 0, b["torque_capacity"].to_numpy() / max(T, 1e-300) - 1.0, np.inf)
         return pd.DataFrame({"torque": T, "capacity": b["torque_capacity"], "margin": margin, "holds": margin >= 0,
@@ -670,7 +711,9 @@ class Gear:
         >>> len(m), m["source"].iloc[0]
         (8, 'estimate')
         """
-        n, t, T = (np.asarray(x, dtype=float).ravel() for x in (input_speeds, ambient_temperatures, load_torques))
+        n = as_array("input_speeds", input_speeds, "r/min", "positive").ravel()
+        t = as_array("ambient_temperatures", ambient_temperatures, "degC").ravel()
+        T = as_array("load_torques", load_torques, "N*m").ravel()
         N, TT, TQ = (a.ravel() for a in np.meshgrid(n, t, T, indexing="ij"))
         eff = self.efficiency(N, TT, TQ, return_uncertainty=True, data_dir=data_dir)
         return pd.DataFrame({
@@ -701,8 +744,8 @@ class Gear:
         True
         """
 
-        Fr = float(as_array("radial_load", radial_load, "N", "nonnegative"))
-        allowable = float(self.input_shaft_allowable_radial_load(axial_load))
+        Fr = _scalar("radial_load", radial_load, "N", "nonnegative")
+        allowable = float(self.input_shaft_allowable_radial_load(_scalar("axial_load", axial_load, "N", "nonnegative")))
         margin = np.inf if Fr == 0 else allowable / Fr - 1.0
         return {"radial_load": Fr, "allowable_radial_load": allowable, "margin": margin, "holds": bool(margin >= 0)}
 
@@ -726,7 +769,7 @@ class Gear:
             "bolt_size": t["bolt_size"].to_numpy(),
             "pitch_circle_diameter": units.from_mm(t["pitch_circle_diameter_mm"].to_numpy()),
             "clamp_torque": t["clamp_torque_Nm"].to_numpy(dtype=float),
-            "bolt_length": units.from_mm(t["bolt_length_mm"].to_numpy(dtype=float)),
+            "bolt_length": _mm_or_nan(t["bolt_length_mm"].to_numpy(dtype=float)),
             "torque_capacity": t["torque_capacity_Nm"].to_numpy(dtype=float),
         }).set_index("joint")
 
@@ -954,7 +997,12 @@ def gears(model: str | Iterable[str] | None = None) -> list[Gear]:
     >>> len(gears()), len(gears("1U"))
     (39, 13)
     """
-    wanted = MODELS if model is None else (model,) if isinstance(model, str) else tuple(model)
+    if model is not None and not isinstance(model, str):
+        try:
+            model = tuple(model)
+        except TypeError:
+            raise InvalidCodeError(f"model must be a model name or a list of them ({_valid(MODELS)}), got {model!r}") from None
+    wanted = MODELS if model is None else (model,) if isinstance(model, str) else model
     for m in wanted:
         if m not in MODELS:
             raise InvalidCodeError(f"model {m!r} is not a CSF-mini model; valid models: {_valid(MODELS)}")

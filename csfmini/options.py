@@ -193,6 +193,11 @@ class SelectionOptions:
         s("service_factor", sf)
         s("ambient_temperature", _optional("ambient_temperature", self.ambient_temperature, "degC", "any"))
         if self.models is not None:
+            if not isinstance(self.models, str):
+                try:
+                    iter(self.models)
+                except TypeError:
+                    raise InvalidInputError(f"models must be a model or a list of {', '.join(MODELS)}, got {self.models!r}") from None
             models = (self.models,) if isinstance(self.models, str) else tuple(self.models)
             if not models:
                 raise InvalidInputError(f"models must name at least one of {', '.join(MODELS)}, got an empty list")

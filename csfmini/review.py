@@ -250,6 +250,15 @@ def _png(fig) -> str:
     return base64.b64encode(buf.getvalue()).decode()
 
 
+def _arcmin(radians: np.ndarray) -> np.ndarray:
+    """rad to arc-min, keeping NaN (a check without a value or limit) as NaN."""
+    x = np.asarray(radians, dtype=float)
+    out = np.full_like(x, np.nan)
+    ok = np.isfinite(x)
+    out[ok] = units.to_arcmin(x[ok])
+    return out
+
+
 def _float(description: str, value: float, css: str, width: str = "170px", dw: str = "70px") -> widgets.FloatText:
     w = widgets.FloatText(value=value, description=description, layout=widgets.Layout(width=width),
                           style={"description_width": dw})
@@ -598,8 +607,8 @@ class DesignReview:
         t = self.report.table
         out = pd.DataFrame(index=t.index)
         angle = t.index.isin(_ANGLE_CHECKS)
-        value = np.where(angle, units.to_arcmin(t["value"].to_numpy()), t["value"].to_numpy())
-        limit = np.where(angle, units.to_arcmin(t["limit"].to_numpy()), t["limit"].to_numpy())
+        value = np.where(angle, _arcmin(t["value"].to_numpy()), t["value"].to_numpy())
+        limit = np.where(angle, _arcmin(t["limit"].to_numpy()), t["limit"].to_numpy())
         out["value"] = [format_number(v) for v in value]
         out["limit"] = [format_number(v) for v in limit]
         out["unit"] = np.where(angle, "arc-min", t["unit"])

@@ -72,19 +72,20 @@ def check_variant(size: Any, ratio: Any, model: Any = None, code: str | None = N
     csfmini.errors.InvalidCodeError: gear ratio 80 is not made in size 8; valid ratios for size 8: 30, 50, 100
     """
     where = f"{code!r}: " if code else ""
-    if isinstance(size, bool) or size not in SIZES:
+    if isinstance(size, (bool, np.bool_)) or not isinstance(size, (int, float, np.integer, np.floating)) or size not in SIZES:
         raise InvalidCodeError(f"{where}size {size!r} is not in the catalog; valid sizes: {_valid(SIZES)}")
-    if isinstance(ratio, bool) or ratio not in RATIOS[size]:
+    if (isinstance(ratio, (bool, np.bool_)) or not isinstance(ratio, (int, float, np.integer, np.floating))
+            or ratio not in RATIOS[int(size)]):
         raise InvalidCodeError(
             f"{where}gear ratio {ratio!r} is not made in size {size}; "
-            f"valid ratios for size {size}: {_valid(RATIOS[size])}"
+            f"valid ratios for size {size}: {_valid(RATIOS[int(size)])}"
         )
     if model is not None and model not in FAMILY:
         raise InvalidCodeError(
             f"{where}model {model!r} is not a CSF-mini model; valid models: {_valid(MODELS)} "
             "(or 2XH when the output, F or J, is left open)"
         )
-    if model in MODELS and model not in _MODELS_OF[(size, ratio)]:
+    if model in MODELS and model not in _MODELS_OF[(int(size), int(ratio))]:
         raise InvalidCodeError(
             f"{where}model {model!r} is not made in CSF-{size}-{ratio}; valid: {_valid(_MODELS_OF[(size, ratio)])}"
         )
@@ -105,7 +106,8 @@ def code_of(size: int, ratio: int, model: str | None = None) -> str:
     >>> code_of(8, 100, "1U")
     'CSF-8-100-1U'
     """
-    return f"CSF-{size}-{ratio}" + (f"-{model}" if model else "")
+    check_variant(size, ratio, model)
+    return f"CSF-{int(size)}-{int(ratio)}" + (f"-{model}" if model else "")
 
 
 def _e(value, exponent: int) -> float:
