@@ -311,10 +311,10 @@ class DutyBatch:
             given = (radial_load if load == "radial_load" else axial_load) is not None
             if given and value is None:
                 raise DutyCycleError(f"{arm} is missing [m]: it is required when {load} is given")
-            arms[arm] = np.broadcast_to(as_array(arm, 0.0 if value is None else value, "m", "nonnegative"), (D,))
+            arms[arm] = _fit(arm, as_array(arm, 0.0 if value is None else value, "m", "nonnegative"), (D,))
         has = np.full(D, radial_load is not None or axial_load is not None)
-        Fr = np.zeros((D, P)) if radial_load is None else np.broadcast_to(as_array("radial_load", radial_load, "N", "nonnegative"), (D, P))
-        Fa = np.zeros((D, P)) if axial_load is None else np.broadcast_to(as_array("axial_load", axial_load, "N", "nonnegative"), (D, P))
+        Fr = np.zeros((D, P)) if radial_load is None else _fit("radial_load", as_array("radial_load", radial_load, "N", "nonnegative"), (D, P))
+        Fa = np.zeros((D, P)) if axial_load is None else _fit("axial_load", as_array("axial_load", axial_load, "N", "nonnegative"), (D, P))
         mom = np.full((D, 6), np.nan)
         if momentary is not None:
             m = np.atleast_2d(as_array("momentary", momentary, "1"))
@@ -364,6 +364,14 @@ class DutyBatch:
         acc = None if self.acceleration is None else self.acceleration * factor
         return DutyBatch(self.torque * factor, self.speed * factor, self.duration, self.radial_load, self.axial_load,
                          self.radial_arm, self.axial_arm, self.has_loads, mom, self.oscillation, acc)
+
+
+def _fit(name: str, arr: np.ndarray, shape: tuple) -> np.ndarray:
+    """``arr`` broadcast to ``shape``, or an error naming the argument and both shapes."""
+    try:
+        return np.broadcast_to(arr, shape)
+    except ValueError:
+        raise InvalidInputError(f"{name} has shape {arr.shape}; it must be a scalar or fit the batch's shape {shape}") from None
 
 
 # -- the kernel -------------------------------------------------------------------------------------

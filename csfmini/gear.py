@@ -23,7 +23,7 @@ import numpy as np
 import pandas as pd
 
 from . import units
-from ._validate import as_array
+from ._validate import as_array, guarded
 from .catalog import source, table
 from .checks import CheckReport, check as _check
 from . import efficiency as _efficiency
@@ -31,7 +31,7 @@ from . import motor as _motor
 from .curves import Curve, CurveValue, curve_data
 from .errors import CatalogError, CurveUnavailableError, InvalidCodeError, InvalidInputError, ModelRequiredError
 from .options import SelectionOptions
-from .stiffness import _natural_frequency, lost_motion, torsion_angle
+from .stiffness import lost_motion, natural_frequency, torsion_angle
 from .variants import FAMILY as _FAMILY
 from .variants import MODELS, RATIOS, SIZES, check_variant, variant_table
 
@@ -351,9 +351,7 @@ class Gear:
         >>> round(gear("CSF-8-100-1U").natural_frequency(0.002), 1)
         95.5
         """
-        J = as_array("load_inertia", load_inertia, "kg*m^2", "positive")
-        out = _natural_frequency(self.stiffness.K1, J)
-        return float(out) if np.ndim(out) == 0 else out
+        return natural_frequency(self.stiffness.K1, load_inertia)
 
     def motor_duty(self, duty, motor_inertia=0.0, *, efficiency=None, ambient_temperature=20.0, data_dir=None):
         """Motor speed and torque per phase of a duty cycle on this gear (see :func:`csfmini.motor.motor_duty`).
@@ -687,6 +685,7 @@ class Gear:
         return _efficiency.power_loss(self.size, self.ratio, output_torque, input_speed, ambient_temperature,
                                       data_dir=data_dir)
 
+    @guarded
     def efficiency_map(self, input_speeds, ambient_temperatures, load_torques, *, data_dir=None) -> pd.DataFrame:
         """Efficiency, its uncertainty, input torque and power loss over a grid (tidy DataFrame).
 

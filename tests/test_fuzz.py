@@ -48,8 +48,9 @@ def raised_in(exc: BaseException, filename: str) -> bool:
     return last is not None and last.endswith("/csfmini/" + filename)
 
 
-# Known bugs (each has a strict-xfail regression test at the end of this file); the fuzz tests
-# skip an example that hits one. Remove the entry with the xfail marker once fixed.
+# Known bugs: a bug found and not yet fixed gets a strict-xfail regression test at the end of this
+# file and an entry in KNOWN_BUGS / KNOWN_WARNINGS / KNOWN_ACCEPTS, so the fuzz tests skip the
+# examples that hit it. All 22 found so far are fixed: the lists are empty.
 def _overflow_warning(fn, w) -> bool:
     return issubclass(w.category, RuntimeWarning) and any(
         s in str(w.message) for s in ("overflow encountered", "invalid value encountered", "divide by zero"))
@@ -69,40 +70,6 @@ def _unit_conversion(fn) -> bool:
     return getattr(fn, "__module__", "") == "csfmini.units" and fn.__name__.startswith(("to_", "from_"))
 
 
-KNOWN_BUGS.extend([
-    (lambda fn, e: isinstance(e, OverflowError) and any(raised_in(e, f) for f in ("_validate.py", "motion.py", "gear.py")),
-     "test_bug_huge_integer_overflows"),
-    (lambda fn, e: isinstance(e, ValueError) and "truth value of" in str(e) and raised_in(e, "_validate.py"),
-     "test_bug_choice_with_array"),
-    (lambda fn, e: _unit_conversion(fn) and raised_in(e, "units.py"), "test_bug_unit_conversions_unchecked"),
-    (lambda fn, e: type(e) is KeyError and "is not one csfmini converts to" in str(e), "test_bug_magnitude_unknown_unit"),
-    (lambda fn, e: type(e) is TypeError and getattr(fn, "__name__", "") == "gears", "test_bug_gears_non_iterable"),
-    (lambda fn, e: not is_named(e) and raised_in(e, "gear.py"), "test_bug_gear_methods_raw_errors"),
-    (lambda fn, e: not is_named(e) and getattr(fn, "__name__", "") == "from_arrays", "test_bug_from_arrays_raw_errors"),
-    (lambda fn, e: not is_named(e) and raised_in(e, "options.py"), "test_bug_options_models_unchecked"),
-    (lambda fn, e: not is_named(e) and getattr(fn, "__name__", "") == "scaled", "test_bug_scaled_accepts_any_factor"),
-    (lambda fn, e: not is_named(e) and getattr(fn, "__name__", "") == "blocks", "test_bug_blocks_unchecked"),
-    (lambda fn, e: not is_named(e) and getattr(fn, "__name__", "") == "motor_margins", "test_bug_motor_margins_unchecked"),
-    (lambda fn, e: getattr(fn, "__name__", "") == "efficiency_map" and not is_named(e), "test_bug_efficiency_map_unchecked"),
-    (lambda fn, e: getattr(fn, "__name__", "") in ("table", "source") and raised_in(e, "catalog.py")
-     and not is_named(e), "test_bug_table_name_not_checked"),
-])
-fuzz_strategies.KNOWN_WARNINGS.extend([
-    (lambda fn, w: issubclass(w.category, np.exceptions.ComplexWarning), "test_bug_complex_accepted"),
-    (_overflow_warning, "test_bug_overflow_warning_leaks"),
-    (lambda fn, w: getattr(fn, "__name__", "") == "efficiency_map" and "UnitStrippedWarning" in w.category.__name__,
-     "test_bug_efficiency_map_unchecked"),
-])
-fuzz_strategies.KNOWN_ACCEPTS.extend([
-    (lambda fn, v: _bool_in_list(v), "test_bug_boolean_in_list_accepted"),
-    (lambda fn, v: _unit_conversion(fn), "test_bug_unit_conversions_unchecked"),
-    (lambda fn, v: getattr(fn, "__name__", "") == "efficiency_map", "test_bug_efficiency_map_unchecked"),
-    (lambda fn, v: getattr(fn, "__name__", "") in ("Stiffness", "output_bearing"), "test_bug_value_classes_unchecked"),
-    (lambda fn, v: getattr(fn, "__name__", "") == "figures" and isinstance(v, float) and not math.isfinite(v),
-     "test_bug_motor_figures_unused_temperature_unchecked"),
-    (lambda fn, v: getattr(fn, "__name__", "") == "phases_of" and isinstance(v, (str, bool, np.bool_)),
-     "test_bug_phases_from_motion_accepts_strings"),
-])
 
 # Documented non-finite results (the allow-list): none of the public functions documents an
 # infinite or NaN result; a life at zero load is refused (equivalent_load > 0, average_torque > 0).
@@ -1539,7 +1506,9 @@ def test_duty_batch_and_select_many(data):
     if raised(batch):
         assert mode == "bad", f"valid {plain} raised {batch}"
         return
-    refusable = must_refuse(kwargs, spec)
+    # None is the documented "not given" of the optional arrays, not a bad value
+    optional = ("radial_load", "axial_load", "radial_arm", "axial_arm", "momentary", "oscillation")
+    refusable = [k for k in must_refuse(kwargs, spec) if not (kwargs[k] is None and k in optional)]
     if refusable and all(fuzz_strategies.known_accept(csfmini.DutyBatch.from_arrays, kwargs[k]) for k in refusable):
         return
     assert not refusable, f"DutyBatch.from_arrays accepted {[(k, kwargs[k]) for k in refusable]}"
@@ -1977,8 +1946,7 @@ def test_value_classes(data):
 
 
 # ================================================================================================
-# Regression tests of the bugs this suite found (strict xfail: each flips when fixed; then remove
-# the marker and the matching KNOWN_BUGS / KNOWN_WARNINGS / KNOWN_ACCEPTS entry above)
+# Regression tests of the bugs this suite found (each was a strict xfail until its fix)
 # ================================================================================================
 def _named(exc_info_type) -> bool:
     return exc_info_type.__module__.startswith("csfmini")
@@ -2011,8 +1979,6 @@ def _finite_or_refused(fn, *args):
         assert np.isfinite(np.asarray(out, dtype=float)).all(), out
 
 
-@pytest.mark.xfail(strict=True, reason="_validate.py:_numbers (and motion.py:_plain): a 400-digit integer raises a raw "
-                                       "OverflowError instead of InvalidInputError")
 @pytest.mark.parametrize("call_", [
     lambda: csfmini.average_load_torque([10 ** 400], [1.0], [1.0]),
     lambda: motor.Motor(10 ** 400, 10 ** 401, 1000, 0),
@@ -2022,20 +1988,14 @@ def test_bug_huge_integer_overflows(call_):
     _refuses(call_)
 
 
-@pytest.mark.xfail(strict=True, reason="_validate.py:_numbers: a boolean inside a list ([1.0, True]) is taken as 1.0 "
-                                       "(numpy casts the list to float before the check)")
 def test_bug_boolean_in_list_accepted():
     _refuses(csfmini.average_load_torque, [1.0, True], [10, 10], [1, 1])
 
 
-@pytest.mark.xfail(strict=True, reason="_validate.py:_numbers: a complex number is cast to its real part with a "
-                                       "ComplexWarning instead of being refused")
 def test_bug_complex_accepted():
     _refuses(csfmini.natural_frequency, 1 + 1j, 1.0)
 
 
-@pytest.mark.xfail(strict=True, reason="kernels of life/stiffness/kinematics/efficiency/bearing/motor/motion: huge finite "
-                                       "inputs overflow with a RuntimeWarning and return 0, inf or a wrong integer")
 @pytest.mark.parametrize("fn, args", [
     (csfmini.momentary_torque_count, (54.0, 1e308)),          # 0.0 (should be ~1e-304 or refused)
     (csfmini.torque_for_angle, (1e308, 1.0, 2.0, 10.0, 10.0, 10.0)),  # inf
@@ -2051,8 +2011,6 @@ def test_bug_overflow_warning_leaks(fn, args):
     _finite_or_refused(fn, *args)
 
 
-@pytest.mark.xfail(strict=True, reason="_validate.py:choice: an array argument raises numpy's raw 'truth value of an "
-                                       "array is ambiguous' ValueError (speed_ratio, curve_data)")
 @pytest.mark.parametrize("call_", [
     lambda: csfmini.speed_ratio(100, np.array(["a", "b"]), "wave_generator", "flexspline"),
     lambda: curves.curve_data(np.array(["a", "b"])),
@@ -2061,30 +2019,23 @@ def test_bug_choice_with_array(call_):
     _refuses(call_)
 
 
-@pytest.mark.xfail(strict=True, reason="units.py:to_*/from_*: no input check; NaN passes through, a string or a pint "
-                                       "quantity raises raw numpy/pint errors")
 @pytest.mark.parametrize("value", [NAN_, "1", [1.0, "a"]], ids=["nan", "str", "mixed"])
 def test_bug_unit_conversions_unchecked(value):
     _refuses(units.to_inlb, value)
 
 
-@pytest.mark.xfail(strict=True, reason="units.py:magnitude: an unknown unit raises a builtin KeyError, not a csfmini one")
 def test_bug_magnitude_unknown_unit():
     _refuses(units.magnitude, 1.0, "furlong")
 
 
-@pytest.mark.xfail(strict=True, reason="gear.py:gears: gears(1) raises a raw TypeError ('int' object is not iterable)")
 def test_bug_gears_non_iterable():
     _refuses(csfmini.gears, 1)
 
 
-@pytest.mark.xfail(strict=True, reason="catalog.py:table: an array as the name raises numpy's raw ValueError")
 def test_bug_table_name_not_checked():
     _refuses(csfmini.table, np.array([]))
 
 
-@pytest.mark.xfail(strict=True, reason="variants.py:check_variant/code_of, gear.py:Gear: a float size 5.0 is accepted and "
-                                       "makes the code 'CSF-5.0-30-1U', which gear() refuses")
 def test_bug_float_size_makes_bad_code():
     from csfmini.variants import code_of
     assert code_of(5.0, 30, "1U") == "CSF-5-30-1U"
@@ -2092,8 +2043,6 @@ def test_bug_float_size_makes_bad_code():
     assert csfmini.gear(g.code).code == g.code
 
 
-@pytest.mark.xfail(strict=True, reason="gear.py:Gear.efficiency_map: its grids are not validated: a string is taken as "
-                                       "a number, pint quantities are stripped with UnitStrippedWarning, bad types raise raw")
 def test_bug_efficiency_map_unchecked():
     g = csfmini.gear("CSF-8-100-1U")
     with warnings.catch_warnings():
@@ -2103,8 +2052,6 @@ def test_bug_efficiency_map_unchecked():
     _refuses(g.efficiency_map, [1000], [20], "1")
 
 
-@pytest.mark.xfail(strict=True, reason="gear.py:Gear.check_bolts/check_input_shaft/positioning_budget: an array "
-                                       "argument raises a raw TypeError (float() of an array; a list in a format spec)")
 @pytest.mark.parametrize("call_", [
     lambda: csfmini.gear("CSF-8-100-1U").check_bolts([[1.0, 2.0], [3.0, 4.0]]),
     lambda: csfmini.gear("CSF-8-100-1U").check_input_shaft(np.ones((2, 2)), 0.0),
@@ -2114,53 +2061,37 @@ def test_bug_gear_methods_raw_errors(call_):
     _refuses(call_)  # each takes one float (or a bool oldham): an array is refused by name
 
 
-@pytest.mark.xfail(strict=True, reason="checks.py:DutyBatch.from_arrays: an oscillation of shape (D, 0) raises numpy's raw "
-                                       "broadcast ValueError")
 def test_bug_from_arrays_raw_errors():
     _refuses(csfmini.DutyBatch.from_arrays, [[1.0]], [[1.0]], [[1.0]], radial_load=[[0.0]], radial_arm=0.0,
              oscillation=np.zeros((1, 0)))
 
 
-@pytest.mark.xfail(strict=True, reason="options.py:SelectionOptions: models=True is accepted; select() then raises a raw "
-                                       "TypeError ('bool' object is not iterable)")
 def test_bug_options_models_unchecked():
     _refuses(csfmini.SelectionOptions, models=True)
 
 
-@pytest.mark.xfail(strict=True, reason="checks.py:DutyBatch.scaled: the factor is not checked: NaN gives a NaN batch, a "
-                                       "string a raw numpy error")
 @pytest.mark.parametrize("factor", [NAN_, "2"], ids=["nan", "str"])
 def test_bug_scaled_accepts_any_factor(factor):
     _refuses(csfmini.DutyBatch.from_arrays([[1.0]], [[10.0]], [[1.0]]).scaled, factor)
 
 
-@pytest.mark.xfail(strict=True, reason="curves.py:blocks: blocks(-1) and blocks(True) return slices, blocks(1.5) raises "
-                                       "a raw TypeError")
 @pytest.mark.parametrize("n", [-1, True, 1.5])
 def test_bug_blocks_unchecked(n):
     _refuses(curves.blocks, n)
 
 
-@pytest.mark.xfail(strict=True, reason="motor.py:motor_margins: figures without the pessimistic keys raise a raw KeyError")
 def test_bug_motor_margins_unchecked():
     _refuses(motor.motor_margins, motor.Motor(0.05, 0.15, 6000, 1e-6), {})
 
 
-@pytest.mark.xfail(strict=True, reason="motor.py:motor_figures: ambient_temperature is not checked when a fixed "
-                                       "efficiency is given (NaN accepted)")
 def test_bug_motor_figures_unused_temperature_unchecked():
     _refuses(motor.motor_figures, [8], [100], [3e-7], [1.0], [10.0], [1.0], [0.0], efficiency=1.0, ambient_temperature=NAN_)
 
 
-@pytest.mark.xfail(strict=True, reason="motion.py:phases_from_motion (_plain): a numeric string ('1') is accepted as "
-                                       "viscous_friction")
 def test_bug_phases_from_motion_accepts_strings():
     _refuses(motion.phases_from_motion, motion.MotionProfile.point_to_point(1.0, 0.3), 0.01, viscous_friction="1")
 
 
-@pytest.mark.xfail(strict=True, reason="motor.py:motor_figures / checks.py motor checks: a phase beyond the curves' "
-                                       "3500 r/min (even of zero duration) gives NaN motor figures, explained as 'the "
-                                       "catalog gives no value for this variant'")
 def test_bug_motor_checks_nan_outside_curves():
     M = motor.Motor(0.05, 0.15, 6000, 1e-6)
     duty = csfmini.DutyCycle([0.0, 1.0], [36.0, 1.0], [0.0, 1.0])  # 36 r/min x 100 = 3600 r/min, for 0 s
@@ -2169,8 +2100,6 @@ def test_bug_motor_checks_nan_outside_curves():
     assert not any("catalog gives no value" in e for e in report.explanations)
 
 
-@pytest.mark.xfail(strict=True, reason="gear.py:Stiffness/OutputBearing/InputBearing (public in csfmini.__all__): no "
-                                       "check on construction; None, NaN, negative or T2 < T1 are stored as given")
 @pytest.mark.parametrize("call_", [
     lambda: csfmini.Stiffness(NAN_, 2.0, 10.0, 10.0, 10.0),
     lambda: csfmini.Stiffness(3.0, 2.0, 10.0, 10.0, 10.0),
