@@ -95,7 +95,8 @@ def allowed_infinite(check: str, part: str, value: float, row=None) -> bool:
     if part == "margin" and row is not None:
         upper = {c.name: c.upper for c in csfmini.CHECKS}[check]
         v = float(row[f"{check}_value"])
-        return (upper and v == 0) or (not upper and v == math.inf)
+        # a value of zero, or one so small (subnormal) that limit / value overflows
+        return (upper and abs(v) < 1e-290) or (not upper and v == math.inf)
     return part == "value" and check in ("bearing_life", "static_safety")
 
 NAN_ = float("nan")
@@ -167,7 +168,8 @@ def fuzz_function(data, fn, spec: dict[str, Arg], oracle=None, *, allow=(), vect
     if mode == "quantity":
         ref = call(fn, *[plain[k] for k in positional], allow=allow, **{k: v for k, v in plain.items() if k not in positional})
         assert not raised(ref), f"plain numbers {plain} raised {ref} where the quantities {kwargs} passed"
-        assert close(out, ref, rel=1e-9, abs_=1e-300), f"quantities {kwargs} gave {out}, plain numbers {plain} gave {ref}"
+        # a unit conversion rounds in the last bit: values that cancel to ~0 differ by ~1e-16 absolutely
+        assert close(out, ref, rel=1e-9, abs_=1e-12), f"quantities {kwargs} gave {out}, plain numbers {plain} gave {ref}"
     if mode == "valid" and vectorize and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in plain.values()):
         pairs = {k: np.array([v, v], dtype=float) for k, v in plain.items()}
         vec = call(fn, *[pairs[k] for k in positional], allow=allow, **{k: v for k, v in pairs.items() if k not in positional})
@@ -1851,6 +1853,8 @@ def test_motor(rated, peak, speed, inertia, name):
     for v, u in ((rated, "N*m"), (peak, "N*m"), (speed, "r/min"), (inertia, "kg*m^2")):
         assert not _contains_refusable(v, u) or fuzz_strategies.known_accept(motor.Motor, v), f"Motor accepted {v!r}"
     assert 0 < out.rated_torque <= out.peak_torque and out.max_speed > 0 and out.inertia >= 0
+    if out.rated_torque / 2 == 0:  # a subnormal rating: the figures below would underflow to 0
+        return
     assert isinstance(out.label, str) and out.label
     figures = {"rms_torque_pessimistic": np.array([out.rated_torque / 2]), "peak_torque_pessimistic": np.array([out.peak_torque]),
                "max_speed_pessimistic": np.array([out.max_speed * 2])}
