@@ -39,7 +39,7 @@ import numpy as np
 
 from ._validate import as_array, broadcast, choice, guarded, in_range, result
 from .curves import Curve, CurveFamily, CurveValue, FamilyStack, Work, blocks, curve_dir, read_curve, scratch
-from .errors import CatalogError, OutOfRangeError
+from .errors import CatalogError, InvalidInputError, OutOfRangeError
 from .variants import check_variant, variant_table
 
 __all__ = ["torque_ratio", "compensated_efficiency", "efficiency_at_rated_torque", "compensation_coefficient",
@@ -111,6 +111,7 @@ def _compensated_kernel(efficiency, compensation_coefficient, torque_ratio, out=
     return np.multiply(efficiency, ke, out=out)
 
 
+@guarded
 def compensated_efficiency(efficiency, compensation_coefficient, torque_ratio):
     """Efficiency below rated torque: η = Ke · η_R for α < 1, η = η_R for α >= 1.
 
@@ -505,6 +506,7 @@ def _check_curves(family: CurveFamily, n, temperature, low_speed: str):
 
 
 # -- public functions ------------------------------------------------------------------------------------
+@guarded
 def efficiency_at_rated_torque(size: int, ratio: int, input_speed, ambient_temperature, *, data_dir=None) -> CurveValue:
     """Efficiency at rated torque from the catalog's curves (fraction), with uncertainty (p. 15-16).
 
@@ -536,6 +538,7 @@ def efficiency_at_rated_torque(size: int, ratio: int, input_speed, ambient_tempe
     return CurveValue(_shaped(eta, shape), _shaped(u, shape), cs.sources[0])
 
 
+@guarded
 def compensation_coefficient(torque_ratio, *, data_dir=None) -> CurveValue:
     """Efficiency compensation coefficient Ke(α) (figure 9, p. 15); Ke = 1 for α >= 1.
 
@@ -565,7 +568,9 @@ def compensation_coefficient(torque_ratio, *, data_dir=None) -> CurveValue:
     return CurveValue(_shaped(ke, shape), _shaped(u, shape), cs.sources[1])
 
 
-def load_efficiency(size: int, ratio: int, input_speed, ambient_temperature, load_torque, *, data_dir=None) -> CurveValue:
+@guarded
+def load_efficiency(size: int, ratio: int, input_speed, ambient_temperature, load_torque, *, data_dir=None,
+                    uncertainty: bool = True) -> CurveValue:
     """Efficiency at a load torque: curve value at rated torque × Ke(α), Ke = 1 for α >= 1 (p. 15-16).
 
     α = |load torque| / rated torque (Table 2). The uncertainty combines the curve's and Ke's:
@@ -583,6 +588,9 @@ def load_efficiency(size: int, ratio: int, input_speed, ambient_temperature, loa
         Output load torque [N·m]; α = |T| / rated torque must be >= 1 or on the Ke curve (>= 0.1).
     data_dir : path, optional
         User curve data (see :func:`csfmini.curves.curve_dir`).
+    uncertainty : bool, optional
+        Also evaluate the uncertainty (default); False leaves ``uncertainty`` None and takes
+        about half the time, for callers that need the value only (:meth:`Gear.efficiency`).
 
     Returns
     -------
@@ -599,10 +607,13 @@ def load_efficiency(size: int, ratio: int, input_speed, ambient_temperature, loa
     cs, v, shape, (n, temp, T) = _prepare(size, ratio, input_speed, ambient_temperature, data_dir, load_torque=load_torque)
     cs.efficiency_family(v)._check(n, temp)
     _check_ke(cs, T, v)
-    value, u = _load_efficiency_kernel(cs, v, n, temp, T)
-    return CurveValue(_shaped(value, shape), _shaped(u, shape), cs.efficiency_source())
+    if not isinstance(uncertainty, (bool, np.bool_)):
+        raise InvalidInputError(f"uncertainty must be True or False, got {uncertainty!r}")
+    value, u = _load_efficiency_kernel(cs, v, n, temp, T, uncertainty=bool(uncertainty))
+    return CurveValue(_shaped(value, shape), None if u is None else _shaped(u, shape), cs.efficiency_source())
 
 
+@guarded
 def no_load_running_torque(size: int, ratio: int, input_speed, ambient_temperature, *, data_dir=None) -> CurveValue:
     """No-load running torque at the input [N·m]: the ratio-100 curve plus the table's compensation (p. 16).
 
@@ -633,6 +644,7 @@ def no_load_running_torque(size: int, ratio: int, input_speed, ambient_temperatu
     return CurveValue(_shaped(value, shape), _shaped(u, shape), cs.sources[2])
 
 
+@guarded
 def input_torque(size: int, ratio: int, output_torque, input_speed, ambient_temperature, *, pessimistic: bool = False,
                  low_speed: str = "raise", data_dir=None):
     """Torque the motor must supply to drive an output torque [N·m]: |T| / (R · η) (p. 15-16).
@@ -698,6 +710,7 @@ def _power_inputs(size, ratio, output_torque, input_speed, ambient_temperature, 
     return cs, v, shape, n, temp, T
 
 
+@guarded
 def input_power(size: int, ratio: int, output_torque, input_speed, ambient_temperature, *, data_dir=None):
     """Power the motor must supply [W]: input torque × input speed (p. 15-16).
 
@@ -728,6 +741,7 @@ def input_power(size: int, ratio: int, output_torque, input_speed, ambient_tempe
     return _shaped(_input_power_kernel(cs, v, T, n, temp), shape)
 
 
+@guarded
 def power_loss(size: int, ratio: int, output_torque, input_speed, ambient_temperature, *, data_dir=None):
     """Power lost in the gear [W]: input power minus output power (p. 15-16).
 

@@ -570,7 +570,7 @@ class Gear:
         76
         """
         v = _efficiency.load_efficiency(self.size, self.ratio, input_speed, ambient_temperature, load_torque,
-                                        data_dir=data_dir)
+                                        data_dir=data_dir, uncertainty=bool(return_uncertainty))
         return v if return_uncertainty else v.value
 
     def no_load_running_torque(self, input_speed, ambient_temperature, *, return_uncertainty: bool = False, data_dir=None):

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from csfmini import efficiency
+from csfmini import efficiency, gear
 
 from run import median_time
 
@@ -23,8 +23,10 @@ def benchmarks(rng: np.random.Generator) -> list[tuple[str, float, float]]:
     t = rng.uniform(-10.0, 40.0, N)
     T = rng.uniform(0.3, 5.0, N)  # α from 0.125 to 2.1 on the rated 2.4 N·m
     cs = efficiency.curve_set()
+    g = gear("CSF-8-100-1U")
     v = cs.variant(8, 100)
     cases = {
+        "Gear.efficiency (the value)": lambda: g.efficiency(n, t, T),
         "load_efficiency (value and uncertainty)": lambda: efficiency.load_efficiency(8, 100, n, t, T),
         "no_load_running_torque": lambda: efficiency.no_load_running_torque(8, 100, n, t),
         "input_torque": lambda: efficiency.input_torque(8, 100, T, n, t),
