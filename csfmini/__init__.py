@@ -18,10 +18,12 @@ from .errors import (
     ModelRequiredError,
     OutOfRangeError,
 )
-from .gear import MODELS, RATIOS, SIZES, Gear, InputBearing, OutputBearing, Stiffness, gear, gears
+from .gear import MODELS, RATIOS, SIZES, Gear, gear, gears
 from .formulas.life import average_load_torque, average_output_speed, momentary_torque_count, wave_generator_life
-from .formulas.stiffness import lost_motion, natural_frequency, position_error, torque_for_angle, torsion_angle
+from .formulas.stiffness import Stiffness, lost_motion, natural_frequency, position_error, torque_for_angle, torsion_angle
 from .formulas.bearing import (
+    InputBearing,
+    OutputBearing,
     FrettingWarning,
     average_bearing_load,
     dynamic_equivalent_load,
@@ -35,7 +37,8 @@ from .formulas.bearing import (
 from .formulas.kinematics import axial_force, circular_spline_teeth, differential_speed, flexspline_teeth, speed_ratio
 from .sizing.duty import DutyCycle, Momentary, Oscillation
 from .formulas.efficiency import compensated_efficiency, torque_ratio
-from .sizing.motion import MotionError, MotionPhases, MotionProfile, brake_stop, phase_peak_speed, phases_from_motion
+from .sizing.motion import MotionError, MotionProfile
+from .sizing.motion_phases import MotionPhases, brake_stop, phase_peak_speed, phases_from_motion
 from .sizing.motor import (Motor, MotorDuty, drive_inertia_ratio, extrapolated_input_torque, inertia_ratio, listed_motors,
                            motor_duty, motor_figures)
 from .sizing.options import SelectionOptions

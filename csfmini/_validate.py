@@ -138,6 +138,14 @@ def result(out: np.ndarray) -> Any:
     return float(out) if out.ndim == 0 else out
 
 
+def as_scalar(name: str, value: Any, unit: str, sign: str = "any") -> float:
+    """One number [unit] (not an array), checked as :func:`as_array` checks it, as a float."""
+    arr = as_array(name, value, unit, sign)
+    if arr.ndim != 0:
+        raise InvalidInputError(f"{name} must be one number [{unit}], got an array of shape {arr.shape}")
+    return float(arr)
+
+
 def choice(name: str, value: Any, choices) -> Any:
     """Return ``value`` if it is one of ``choices``, else raise naming the valid choices.
 

@@ -15,7 +15,6 @@ serves every value that does not depend on the missing part.
 from __future__ import annotations
 
 import functools
-import re
 from dataclasses import dataclass, fields
 from typing import Iterable
 
@@ -23,7 +22,8 @@ import numpy as np
 import pandas as pd
 
 from . import units
-from ._validate import as_array, guarded, relative_margin
+from ._validate import as_array, as_scalar, guarded, relative_margin
+from .catalog.dimensions import parse_dimension
 from .catalog.tables import table
 from .sizing.axis import Axis
 from .sizing.checks import CheckReport, DutyBatch, Quantities, check as _check, single_variant
@@ -33,103 +33,19 @@ from .sizing import motor as _motor
 from .errors import CatalogError, CurveUnavailableError, InvalidCodeError, InvalidInputError, ModelRequiredError
 from .sizing.options import REFERENCE_TEMPERATURE, SelectionOptions
 from .formulas.input_shaft import input_shaft_allowable_radial_load
-from .formulas.stiffness import lost_motion, natural_frequency, position_error, torsion_angle, torsion_angle_kernel
+from .formulas.bearing import InputBearing, OutputBearing
+from .formulas.stiffness import Stiffness, lost_motion, natural_frequency, position_error, torsion_angle
 from .catalog.variants import FAMILY as _FAMILY
 from .catalog.series import SERIES
 from .catalog.variants import MODELS, RATIOS, SIZES, check_variant, variant_table
 
-__all__ = [
-    "SIZES", "RATIOS", "MODELS", "Gear", "Stiffness", "OutputBearing", "InputBearing",
-    "gear", "gears",
-]
-
-
-@dataclass(frozen=True)
-class Stiffness:
-    """Three-segment torsional stiffness (Tables 14-16), SI; the catalog's typical values.
-
-    Attributes
-    ----------
-    T1, T2 : float
-        Torques where the slope changes [N·m].
-    K1, K2, K3 : float
-        Stiffness below T1, between T1 and T2, above T2 [N·m/rad].
-    """
-
-    T1: float
-    T2: float
-    K1: float
-    K2: float
-    K3: float
-
-    def __post_init__(self):
-        for name, unit in (("T1", "N*m"), ("T2", "N*m"), ("K1", "N*m/rad"), ("K2", "N*m/rad"), ("K3", "N*m/rad")):
-            object.__setattr__(self, name, _scalar(name, getattr(self, name), unit, "positive"))
-        if self.T2 <= self.T1:
-            raise InvalidInputError(f"T2 must be greater than T1, got T1={self.T1} N·m, T2={self.T2} N·m")
-
-    @property
-    def theta1(self) -> float:
-        """Torsion angle at T1 [rad]: T1 / K1 (:func:`~csfmini.torsion_angle` at T1)."""
-        return float(torsion_angle_kernel(self.T1, self.T1, self.T2, self.K1, self.K2, self.K3))
-
-    @property
-    def theta2(self) -> float:
-        """Torsion angle at T2 [rad]: T1/K1 + (T2 - T1)/K2 (:func:`~csfmini.torsion_angle` at T2)."""
-        return float(torsion_angle_kernel(self.T2, self.T1, self.T2, self.K1, self.K2, self.K3))
-
-
-@dataclass(frozen=True)
-class OutputBearing:
-    """Output bearing (4-point contact ball bearing) of a size, Table 13, SI."""
-
-    pitch_diameter: float  #: dp [m]
-    offset: float  #: R, bearing centre to reference face [m]
-    dynamic_rating: float  #: basic dynamic rated load C [N]
-    static_rating: float  #: basic static rated load C0 [N]
-    allowable_moment: float  #: Mc [N·m]
-    moment_stiffness: float  #: Km [N·m/rad]
-    allowable_radial_load: float | None  #: at the middle of the output shaft [N]; None for the 2XH-F (no shaft)
-    allowable_axial_load: float  #: [N]
-
-    def __post_init__(self):
-        for name, unit, sign in (("pitch_diameter", "m", "positive"), ("offset", "m", "nonnegative"),
-                                 ("dynamic_rating", "N", "positive"), ("static_rating", "N", "positive"),
-                                 ("allowable_moment", "N*m", "positive"), ("moment_stiffness", "N*m/rad", "positive"),
-                                 ("allowable_axial_load", "N", "positive")):
-            object.__setattr__(self, name, _scalar(name, getattr(self, name), unit, sign))
-        if self.allowable_radial_load is not None:
-            object.__setattr__(self, "allowable_radial_load",
-                               _scalar("allowable_radial_load", self.allowable_radial_load, "N", "positive"))
-
-
-@dataclass(frozen=True)
-class InputBearing:
-    """One of the two deep groove ball bearings of the 1U input shaft, Table 20, SI."""
-
-    designation: str
-    dynamic_rating: float  #: Cr [N]
-    static_rating: float  #: Cor [N]
-
-    def __post_init__(self):
-        if not isinstance(self.designation, str) or not self.designation:
-            raise InvalidInputError(f"designation must be a bearing designation (text), got {self.designation!r}")
-        for name in ("dynamic_rating", "static_rating"):
-            object.__setattr__(self, name, _scalar(name, getattr(self, name), "N", "positive"))
+__all__ = ["SIZES", "RATIOS", "MODELS", "Gear", "gear", "gears"]
 
 
 def _mm_or_nan(values: np.ndarray) -> np.ndarray:
     """Table cells in mm to m, keeping NaN where the catalog prints no value."""
     blank = np.isnan(values)
     return np.where(blank, np.nan, units.from_mm(np.where(blank, 0.0, values)))
-
-
-def _scalar(name: str, value, unit: str, sign: str = "any") -> float:
-    """One number (not an array) [unit], validated."""
-    arr = as_array(name, value, unit, sign)
-    if arr.ndim != 0:
-        raise InvalidInputError(f"{name} must be one number [{unit}], got an array of shape {arr.shape}")
-    return float(arr)
 
 
 def _valid(values: Iterable) -> str:
@@ -495,7 +411,7 @@ class Gear:
         >>> round(units.to_arcmin(b["lost_motion"]), 2), round(units.to_arcmin(b["rest_play"]), 2)
         (9.05, 1.6)
         """
-        torque = _scalar("torque", torque, "N*m")
+        torque = as_scalar("torque", torque, "N*m")
         if not isinstance(oldham, (bool, np.bool_)):
             raise InvalidInputError(f"oldham must be True or False, got {oldham!r}")
         s = self.stiffness
@@ -670,7 +586,7 @@ class Gear:
         {'case': False, 'output_flange': True}
         """
 
-        T = abs(_scalar("torque", torque, "N*m"))
+        T = abs(as_scalar("torque", torque, "N*m"))
         b = self.bolts
         margin = relative_margin(T, b["torque_capacity"].to_numpy())  # +inf at T = 0
         return pd.DataFrame({"torque": T, "capacity": b["torque_capacity"], "margin": margin, "holds": margin >= 0,
@@ -755,8 +671,8 @@ class Gear:
         True
         """
 
-        Fr = _scalar("radial_load", radial_load, "N", "nonnegative")
-        allowable = float(self.input_shaft_allowable_radial_load(_scalar("axial_load", axial_load, "N", "nonnegative")))
+        Fr = as_scalar("radial_load", radial_load, "N", "nonnegative")
+        allowable = float(self.input_shaft_allowable_radial_load(as_scalar("axial_load", axial_load, "N", "nonnegative")))
         margin = float(relative_margin(Fr, allowable))  # +inf at Fr = 0
         return {"radial_load": Fr, "allowable_radial_load": allowable, "margin": margin, "holds": bool(margin >= 0)}
 
@@ -869,7 +785,7 @@ class Gear:
             except CatalogError:
                 continue
             for f in fields(obj):
-                items[f"{group}.{f.name} [{_FIELD_UNITS[f.name]}]"] = getattr(obj, f.name)
+                items[f"{group}.{f.name} [{f.metadata['unit']}]"] = getattr(obj, f.name)
         return pd.Series(items, name=self.code, dtype=object)
 
 
@@ -881,71 +797,6 @@ _SERIES_FIELDS = (
     ("backlash", "rad"), ("positioning_accuracy", "rad"), ("starting_torque", "N·m"),
     ("backdriving_torque", "N·m"), ("no_load_running_torque_compensation", "N·m"), ("mass", "kg"),
 )
-_FIELD_UNITS = {
-    "T1": "N·m", "T2": "N·m", "K1": "N·m/rad", "K2": "N·m/rad", "K3": "N·m/rad",
-    "pitch_diameter": "m", "offset": "m", "dynamic_rating": "N", "static_rating": "N",
-    "allowable_moment": "N·m", "moment_stiffness": "N·m/rad", "allowable_radial_load": "N",
-    "allowable_axial_load": "N",
-}
-
-_NUMBER = r"\d+(?:\.\d+)?"
-_DIM_PATTERNS = (
-    (re.compile(rf"^M(\d+)X(\d+)$"), "thread_depth"),
-    (re.compile(r"^M(\d+)$"), "thread"),
-    (re.compile(rf"^({_NUMBER})±({_NUMBER})$"), "symmetric"),
-    (re.compile(rf"^({_NUMBER}) (-?{_NUMBER})/(-{_NUMBER})$"), "deviations"),
-    (re.compile(rf"^({_NUMBER})$"), "plain"),
-)
-
-
-def parse_dimension(symbol: str, cell: str) -> dict:
-    """Parse one printed dimension cell (mm) into SI parts.
-
-    Parameters
-    ----------
-    symbol : str
-        The drawing symbol, e.g. ``"øA"`` (prefix ø: diameter, □: square).
-    cell : str
-        The cell as printed: ``"26.5"``, ``"20±0.42"``, ``"6.5 0/-0.3"``, ``"M3X4"``, ``"M3"`` or
-        ``"-"`` (no such feature for the size).
-
-    Returns
-    -------
-    dict
-        ``feature``, ``nominal``, ``upper_deviation``, ``lower_deviation`` [m] and ``thread``.
-
-    Examples
-    --------
-    >>> d = parse_dimension("□R", "20.4±0.42")
-    >>> d["feature"], round(d["nominal"] * 1e3, 2), round(d["lower_deviation"] * 1e3, 2)
-    ('square', 20.4, -0.42)
-    """
-    feature = "diameter" if symbol.startswith("ø") else "square" if symbol.startswith("□") else "length"
-    out = dict(feature=feature, nominal=np.nan, upper_deviation=np.nan, lower_deviation=np.nan, thread=None)
-    if cell == "-":
-        out["feature"] = "absent"
-        return out
-    for pattern, kind in _DIM_PATTERNS:
-        m = pattern.match(cell)
-        if not m:
-            continue
-        g = m.groups()
-        if kind == "thread_depth":
-            out.update(feature="thread", thread=f"M{g[0]}", nominal=units.from_mm(float(g[1])))
-        elif kind == "thread":
-            out.update(feature="thread", thread=f"M{g[0]}")
-        elif kind == "symmetric":
-            out.update(nominal=units.from_mm(float(g[0])), upper_deviation=units.from_mm(float(g[1])),
-                       lower_deviation=-units.from_mm(float(g[1])))
-        elif kind == "deviations":
-            out.update(nominal=units.from_mm(float(g[0])), upper_deviation=units.from_mm(float(g[1])),
-                       lower_deviation=units.from_mm(float(g[2])))
-        else:
-            out.update(nominal=units.from_mm(float(g[0])))
-        return out
-    raise ValueError(f"dimension {symbol!r}: cannot parse printed cell {cell!r}")
-
-
 def gear(code: str) -> Gear:
     """Parse an ordering code into a :class:`Gear`.
 

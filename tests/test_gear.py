@@ -9,7 +9,7 @@ import pytest
 
 import csfmini
 from csfmini import CatalogError, Gear, InvalidCodeError, ModelRequiredError, gear, gears
-from csfmini.gear import parse_dimension
+from csfmini.catalog.dimensions import parse_dimension
 
 
 @pytest.mark.parametrize("code, size, ratio, model, special", [

@@ -7,15 +7,17 @@ phases along the last axis, as in :mod:`csfmini.formulas.life`.
 from __future__ import annotations
 
 import warnings
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from .._validate import as_array, broadcast, guarded, in_range, result
+from .._validate import as_array, as_scalar, broadcast, guarded, in_range, result
+from ..errors import InvalidInputError
 from ..catalog.tables import table
 from .life import finite_sum, phase_weights
 
 __all__ = [
-    "FrettingWarning", "max_moment_load", "average_bearing_load", "load_coefficients",
+    "OutputBearing", "InputBearing", "FrettingWarning", "max_moment_load", "average_bearing_load", "load_coefficients",
     "dynamic_equivalent_load", "output_bearing_life", "oscillating_bearing_life",
     "static_equivalent_load", "static_safety_factor",
 ]
@@ -407,3 +409,42 @@ def static_safety_factor(static_rating, static_equivalent_load):
     P0 = as_array("static_equivalent_load", static_equivalent_load, "N", "positive")
     C0, P0 = broadcast(static_rating=C0, static_equivalent_load=P0)
     return result(static_safety_kernel(C0, P0))
+
+
+@dataclass(frozen=True)
+class OutputBearing:
+    """Output bearing (4-point contact ball bearing) of a size, Table 13, SI."""
+
+    pitch_diameter: float = field(metadata={"unit": "m"})  #: dp [m]
+    offset: float = field(metadata={"unit": "m"})  #: R, bearing centre to reference face [m]
+    dynamic_rating: float = field(metadata={"unit": "N"})  #: basic dynamic rated load C [N]
+    static_rating: float = field(metadata={"unit": "N"})  #: basic static rated load C0 [N]
+    allowable_moment: float = field(metadata={"unit": "N·m"})  #: Mc [N·m]
+    moment_stiffness: float = field(metadata={"unit": "N·m/rad"})  #: Km [N·m/rad]
+    allowable_radial_load: float | None = field(metadata={"unit": "N"})  #: at the middle of the output shaft [N]; None for the 2XH-F (no shaft)
+    allowable_axial_load: float = field(metadata={"unit": "N"})  #: [N]
+
+    def __post_init__(self):
+        for name, unit, sign in (("pitch_diameter", "m", "positive"), ("offset", "m", "nonnegative"),
+                                 ("dynamic_rating", "N", "positive"), ("static_rating", "N", "positive"),
+                                 ("allowable_moment", "N*m", "positive"), ("moment_stiffness", "N*m/rad", "positive"),
+                                 ("allowable_axial_load", "N", "positive")):
+            object.__setattr__(self, name, as_scalar(name, getattr(self, name), unit, sign))
+        if self.allowable_radial_load is not None:
+            object.__setattr__(self, "allowable_radial_load",
+                               as_scalar("allowable_radial_load", self.allowable_radial_load, "N", "positive"))
+
+
+@dataclass(frozen=True)
+class InputBearing:
+    """One of the two deep groove ball bearings of the 1U input shaft, Table 20, SI."""
+
+    designation: str
+    dynamic_rating: float = field(metadata={"unit": "N"})  #: Cr [N]
+    static_rating: float = field(metadata={"unit": "N"})  #: Cor [N]
+
+    def __post_init__(self):
+        if not isinstance(self.designation, str) or not self.designation:
+            raise InvalidInputError(f"designation must be a bearing designation (text), got {self.designation!r}")
+        for name in ("dynamic_rating", "static_rating"):
+            object.__setattr__(self, name, as_scalar(name, getattr(self, name), "N", "positive"))

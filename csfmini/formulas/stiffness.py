@@ -13,12 +13,14 @@ and θ is odd in T.
 
 from __future__ import annotations
 
+from dataclasses import dataclass, field
+
 import numpy as np
 
-from .._validate import as_array, broadcast, guarded, result
+from .._validate import as_array, as_scalar, broadcast, guarded, result
 from ..errors import InvalidInputError
 
-__all__ = ["torsion_angle", "torque_for_angle", "lost_motion", "position_error", "natural_frequency"]
+__all__ = ["Stiffness", "torsion_angle", "torque_for_angle", "lost_motion", "position_error", "natural_frequency"]
 
 
 def _segments(T1, T2, K1, K2, K3):
@@ -267,3 +269,38 @@ def natural_frequency(K1, load_inertia):
     J = as_array("load_inertia", load_inertia, "kg*m^2", "positive")
     K, J = broadcast(K1=K, load_inertia=J)
     return result(natural_frequency_kernel(K, J))
+
+
+@dataclass(frozen=True)
+class Stiffness:
+    """Three-segment torsional stiffness (Tables 14-16), SI; the catalog's typical values.
+
+    Attributes
+    ----------
+    T1, T2 : float
+        Torques where the slope changes [N·m].
+    K1, K2, K3 : float
+        Stiffness below T1, between T1 and T2, above T2 [N·m/rad].
+    """
+
+    T1: float = field(metadata={"unit": "N·m"})
+    T2: float = field(metadata={"unit": "N·m"})
+    K1: float = field(metadata={"unit": "N·m/rad"})
+    K2: float = field(metadata={"unit": "N·m/rad"})
+    K3: float = field(metadata={"unit": "N·m/rad"})
+
+    def __post_init__(self):
+        for name, unit in (("T1", "N*m"), ("T2", "N*m"), ("K1", "N*m/rad"), ("K2", "N*m/rad"), ("K3", "N*m/rad")):
+            object.__setattr__(self, name, as_scalar(name, getattr(self, name), unit, "positive"))
+        if self.T2 <= self.T1:
+            raise InvalidInputError(f"T2 must be greater than T1, got T1={self.T1} N·m, T2={self.T2} N·m")
+
+    @property
+    def theta1(self) -> float:
+        """Torsion angle at T1 [rad]: T1 / K1 (:func:`~csfmini.torsion_angle` at T1)."""
+        return float(torsion_angle_kernel(self.T1, self.T1, self.T2, self.K1, self.K2, self.K3))
+
+    @property
+    def theta2(self) -> float:
+        """Torsion angle at T2 [rad]: T1/K1 + (T2 - T1)/K2 (:func:`~csfmini.torsion_angle` at T2)."""
+        return float(torsion_angle_kernel(self.T2, self.T1, self.T2, self.K1, self.K2, self.K3))

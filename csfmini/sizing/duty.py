@@ -30,7 +30,7 @@ from ..errors import DutyCycleError
 from ..formulas.life import average_load_torque, average_output_speed
 from .duty_files import DutyFiles, read_toml
 from .events import Momentary, Oscillation
-from .motion import phases_from_motion
+from .motion_phases import phases_from_motion
 from .phase_fields import OPTIONAL_FIELDS, PHASE_FIELDS, first_index, float_array, number
 
 __all__ = ["DutyCycle", "Momentary", "Oscillation", "read_toml"]
@@ -306,7 +306,7 @@ class DutyCycle(DutyFiles):
         """The duty cycle of a motion profile: constant-torque phases with their average speed.
 
         Output torque = J·α + friction·sign(ω) + viscous·ω + gravity·cos(θ + gravity_angle) +
-        external (:func:`csfmini.sizing.motion.phases_from_motion`); each phase keeps its average
+        external (:func:`csfmini.sizing.motion_phases.phases_from_motion`); each phase keeps its average
         acceleration, and the duty keeps the profile as :attr:`motion`.
 
         Parameters

@@ -9,7 +9,7 @@ from typing import Iterable, Mapping
 import numpy as np
 
 from ..errors import DutyCycleError
-from .motion import BACKDRIVING_EFFICIENCY, brake_stop
+from .motion_phases import BACKDRIVING_EFFICIENCY, brake_stop
 from .phase_fields import number
 
 __all__ = ["Momentary", "Oscillation"]
@@ -111,7 +111,7 @@ class Momentary:
         """The momentary event of a stop from full speed on a brake (an emergency stop).
 
         The torque, the speed before the stop and its duration come from
-        :func:`csfmini.sizing.motion.brake_stop`: the load back-drives the gear against the brake, so the
+        :func:`csfmini.sizing.motion_phases.brake_stop`: the load back-drives the gear against the brake, so the
         gear carries the brake's torque divided by the backdriving efficiency, T_b·R / η_b.
 
         Parameters
@@ -133,7 +133,7 @@ class Momentary:
         radial_load, axial_load : float, optional
             Bearing loads during the stop [N].
         backdriving_efficiency : float, optional
-            η_b [1], in (0, 1]; default :data:`csfmini.sizing.motion.BACKDRIVING_EFFICIENCY` (0.4, the
+            η_b [1], in (0, 1]; default :data:`csfmini.sizing.motion_phases.BACKDRIVING_EFFICIENCY` (0.4, the
             pessimistic end of the estimated efficiency band: conservative).
         backdriving_torque : float, optional
             The gear's backdriving torque at the output [N·m], >= 0 (:attr:`csfmini.Gear.backdriving_torque`):

@@ -50,7 +50,7 @@ from ..formulas import efficiency as _efficiency
 from .._validate import as_array, guarded, in_range, relative_margin, result
 from ..catalog.tables import table
 from ..errors import InvalidInputError, OutOfRangeError
-from .motion import phase_peak_speed_kernel
+from .motion_phases import phase_peak_speed_kernel
 from .options import REFERENCE_TEMPERATURE
 from ..units import RPM  # noqa: F401 (csfmini.sizing.motor.RPM stays importable)
 from ..catalog.variants import FAMILY, RATIOS, SIZES, check_variant

@@ -10,7 +10,8 @@ import pytest
 import csfmini
 from csfmini import DutyCycle, Momentary
 from csfmini.errors import DutyCycleError, InvalidInputError
-from csfmini.sizing.motion import MotionProfile, phases_from_motion
+from csfmini.sizing.motion import MotionProfile
+from csfmini.sizing.motion_phases import phases_from_motion
 
 MOVE = dict(angle=math.pi / 2, move_time=0.3, dwell=0.5)  # 90° in 0.3 s, dwell 0.5 s
 

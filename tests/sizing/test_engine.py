@@ -318,16 +318,16 @@ def test_one_margin_definition_everywhere():
 
 
 def test_constants_are_defined_once():
-    """One r/min is 2π/60 rad/s (units.RPM, re-exported by motion and motor); the bearing's
+    """One r/min is 2π/60 rad/s (units.RPM, imported by motion_phases and motor); the bearing's
     load-life exponent 10/3 (equations 10, 11, 13, 16) serves the duty files' sums too."""
     from csfmini import units
     from csfmini.formulas import bearing
     from csfmini.sizing import duty
-    from csfmini.sizing import motion
+    from csfmini.sizing import motion_phases
     from csfmini.sizing import motor
 
     assert units.RPM == pytest.approx(2 * np.pi / 60, rel=1e-15)
-    assert motion.RPM is units.RPM and motor.RPM is units.RPM
+    assert motion_phases.RPM is units.RPM and motor.RPM is units.RPM
     assert duty.LIFE_EXPONENT is bearing.LIFE_EXPONENT == 10.0 / 3.0
     # the input power: input torque × n × 2π/60 (CSF-8-100 at 2 N·m, 1000 r/min, 20 °C)
     T_in = csfmini.gear("CSF-8-100-2XH-F").input_torque(2.0, 1000.0, 20.0)

@@ -11,8 +11,9 @@ from scipy import integrate
 
 from csfmini.errors import InvalidInputError
 from csfmini.formulas.life import average_load_torque, average_output_speed
-from csfmini.sizing.motion import (RPM, MotionError, MotionPhases, MotionProfile, brake_stop, phase_peak_speed,
-                            phases_from_motion)
+from csfmini.sizing.motion import MotionError, MotionProfile
+from csfmini.sizing.motion_phases import MotionPhases, brake_stop, phase_peak_speed, phases_from_motion
+from csfmini.units import RPM
 
 
 def test_trapezoid_tav_and_nav_by_hand():
@@ -110,7 +111,7 @@ def _exact(move: MotionProfile, torque_fn):
     """Tav [N·m] and Nav [r/min] by adaptive quadrature over the exact pieces."""
     num = den = 0.0
     t0 = move.start
-    for pc in move._pieces:
+    for pc in move.pieces:
         def f(tau, k):
             th, om, al = pc.at(tau)
             return abs(om) * (abs(torque_fn(t0 + tau, th, om, al)) ** 3 if k else 1.0)
@@ -170,8 +171,8 @@ def test_sampled_trajectory_matches_the_exact_profile():
     exact = MotionProfile.point_to_point(1.0, 0.3, dwell=0.1)
     t = np.linspace(0.0, exact.duration, 20_001)
     x = np.empty_like(t)  # the exact positions (the pieces), not the 50-point arrays
-    edges = np.cumsum([0.0] + [pc.duration for pc in exact._pieces])
-    for pc, a, b in zip(exact._pieces, edges[:-1], edges[1:]):
+    edges = np.cumsum([0.0] + [pc.duration for pc in exact.pieces])
+    for pc, a, b in zip(exact.pieces, edges[:-1], edges[1:]):
         sel = (t >= a) & (t <= b)
         x[sel] = pc.at(t[sel] - a)[0]
     sampled = MotionProfile.from_samples(t, x)
@@ -202,8 +203,8 @@ def test_return_move_and_concatenation():
     # a sampled move that ends at rest (its last finite difference is not quite 0) joins a move
     ts = np.linspace(0.0, 0.3, 3001)
     exact = MotionProfile.point_to_point(1.0, 0.3)
-    edges = np.cumsum([0.0] + [pc.duration for pc in exact._pieces])
-    xs = np.concatenate([pc.at(ts[(ts >= a) & (ts < b)] - a)[0] for pc, a, b in zip(exact._pieces, edges[:-1], edges[1:])]
+    edges = np.cumsum([0.0] + [pc.duration for pc in exact.pieces])
+    xs = np.concatenate([pc.at(ts[(ts >= a) & (ts < b)] - a)[0] for pc, a, b in zip(exact.pieces, edges[:-1], edges[1:])]
                         + [[1.0]])
     joined = MotionProfile.from_samples(ts, xs) + MotionProfile.point_to_point(-1.0, 0.3)
     assert abs(joined.position[-1]) < 1e-9 and round(joined.duration, 12) == 0.6
@@ -379,8 +380,31 @@ def test_default_backdriving_efficiency_is_the_pessimistic_end_of_the_band():
     """BACKDRIVING_EFFICIENCY is the lowest efficiency minus uncertainty of the shipped estimate,
     rounded down to a tenth: CSF-5-100, 3500 r/min, -10 °C: 46.7 % - 5 = 41.7 % -> 0.4."""
     from csfmini.catalog.curves import curve_data
-    from csfmini.sizing.motion import BACKDRIVING_EFFICIENCY
+    from csfmini.sizing.motion_phases import BACKDRIVING_EFFICIENCY
     d = curve_data("efficiency")
     low = float((d["efficiency_percent"] - d["uncertainty_percent"]).min()) / 100
     assert round(low, 3) == 0.417
     assert BACKDRIVING_EFFICIENCY == math.floor(low * 10) / 10 == 0.4
+
+
+def test_joining_moves_does_not_resample_the_profile(monkeypatch):
+    """Issue 19, class 5: every ``+`` re-sampled the whole profile (to scale the velocity check),
+    so joining n moves cost n²: 400 moves took 24 s. A join now reads the two parts' exact top
+    speeds; sampling is refused here to prove it. Hand check: 200 alternating trapezoids of ±0.5 rad
+    in 0.2 s (thirds) and 0.05 s dwell last 200 × 0.25 = 50 s, top speed 0.5 / (0.2 - 0.2/3) = 3.75 rad/s,
+    and end where they start."""
+    moves = [MotionProfile.point_to_point(0.5 * (-1) ** k, 0.2, dwell=0.05) for k in range(200)]
+
+    def refuse(self):
+        raise AssertionError("a join sampled the profile")
+
+    monkeypatch.setattr(MotionProfile, "_sample", refuse)
+    joined = moves[0]
+    for m in moves[1:]:
+        joined = joined + m
+    assert len(joined.pieces) == 200 * 4
+    assert joined.duration == pytest.approx(50.0, rel=1e-12)
+    assert joined.max_speed == pytest.approx(3.75, rel=1e-12)
+    assert joined.pieces[-1].end()[0] == pytest.approx(0.0, abs=1e-12)
+    monkeypatch.undo()
+    assert float(np.abs(joined.velocity).max()) == pytest.approx(3.75, rel=1e-12)

@@ -10,7 +10,8 @@ import pytest
 
 from csfmini.formulas import efficiency
 from csfmini.errors import InvalidCodeError, InvalidInputError, OutOfRangeError
-from csfmini.sizing.motion import MotionProfile, phases_from_motion
+from csfmini.sizing.motion import MotionProfile
+from csfmini.sizing.motion_phases import phases_from_motion
 from csfmini.sizing.motor import (Motor, MotorDuty, inertia_ratio, listed_motor_text, listed_motors, motor_duty,
                            motor_figures, motor_margins)
 from csfmini.formulas.stiffness import natural_frequency

@@ -32,7 +32,7 @@ from ...formulas.input_shaft import input_shaft_allowable_radial_load
 from ...formulas.stiffness import natural_frequency_kernel
 from ...formulas.stiffness import position_error_kernel, torsion_angle_kernel
 from .. import motor as _motor
-from ..motion import phase_peak_speed_kernel
+from ..motion_phases import phase_peak_speed_kernel
 from ..options import REFERENCE_TEMPERATURE, SelectionOptions, static_safety_limit
 from .batch import DutyBatch
 
