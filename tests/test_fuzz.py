@@ -1678,7 +1678,7 @@ def test_curve_ranges_and_set():
 # ================================================================================================
 # curves.py: Curve, CurveFamily and the curve files
 # ================================================================================================
-from csfmini.catalog import curves  # noqa: E402
+from csfmini.catalog import block_buffers, curves  # noqa: E402
 
 
 @fuzz(200)
@@ -1758,23 +1758,23 @@ def test_curve_files(name, data_dir):
 
 
 @fuzz(100)
-@given(n=st.one_of(st.integers(0, 3 * curves.BLOCK), st.sampled_from([-1, 1.5, "3", None, True, NAN_])))
+@given(n=st.one_of(st.integers(0, 3 * block_buffers.BLOCK_POINTS), st.sampled_from([-1, 1.5, "3", None, True, NAN_])))
 def test_blocks(n):
-    out = call(curves.blocks, n)
+    out = call(block_buffers.point_blocks, n)
     if raised(out):
         return
     if isinstance(n, bool) or isinstance(n, int) and n < 0:
-        fuzz_strategies.known_accept(curves.blocks, n)  # test_bug_blocks_unchecked
+        fuzz_strategies.known_accept(block_buffers.point_blocks, n)  # test_bug_blocks_unchecked
         return
     assert isinstance(n, int) and not isinstance(n, bool) and n >= 0, f"blocks({n!r}) returned {out}"
     covered = [i for s in out for i in range(s.start, s.stop)]
-    assert covered == list(range(n)) and all(s.stop - s.start <= curves.BLOCK for s in out)
+    assert covered == list(range(n)) and all(s.stop - s.start <= block_buffers.BLOCK_POINTS for s in out)
 
 
 # ================================================================================================
 # motion.py and motor.py
 # ================================================================================================
-from csfmini.sizing import motion
+from csfmini.sizing import motion, motion_phases  # noqa: E402
 from csfmini.sizing import motor  # noqa: E402
 
 
@@ -1820,7 +1820,7 @@ def test_from_samples_and_phases(data):
              "tolerance": Arg(num(1e-3, 0.1), "1")}
 
     def phases_of(**kw):
-        return motion.phases_from_motion(out, **kw)
+        return motion_phases.phases_from_motion(out, **kw)
 
     ph, plain2, mode2 = fuzz_function(data, phases_of, spec2, None, vectorize=False, pint=False)
     if raised(ph) or mode2 == "known":
@@ -1842,7 +1842,7 @@ def test_phase_peak_speed(data):
         hand = abs(speed) + abs(acceleration) * duration / 2 * 60 / (2 * math.pi)
         assert out >= abs(speed) * (1 - 1e-12) and math.isclose(out, hand, rel_tol=1e-9) or out >= abs(speed)
 
-    fuzz_function(data, motion.phase_peak_speed, spec, oracle)
+    fuzz_function(data, motion_phases.phase_peak_speed, spec, oracle)
 
 
 @fuzz(200)
@@ -1863,7 +1863,7 @@ def test_brake_stop(data):
                                                                  backdriving_torque)
         assert math.isclose(T, hand, rel_tol=1e-9, abs_tol=1e-12), (T, hand)
 
-    fuzz_function(data, motion.brake_stop, spec, oracle, vectorize=False, positional=("brake_torque", "speed", "load_inertia"))
+    fuzz_function(data, motion_phases.brake_stop, spec, oracle, vectorize=False, positional=("brake_torque", "speed", "load_inertia"))
 
 
 @fuzz(200)
@@ -2010,7 +2010,7 @@ def _finite_or_refused(fn, *args):
 @pytest.mark.parametrize("call_", [
     lambda: csfmini.average_load_torque([10 ** 400], [1.0], [1.0]),
     lambda: motor.Motor(10 ** 400, 10 ** 401, 1000, 0),
-    lambda: motion.brake_stop(10 ** 400, 60.0, 0.01),
+    lambda: motion_phases.brake_stop(10 ** 400, 60.0, 0.01),
 ], ids=["average_load_torque", "Motor", "brake_stop"])
 def test_bug_huge_integer_overflows(call_):
     _refuses(call_)
@@ -2031,7 +2031,7 @@ def test_bug_complex_accepted():
     (csfmini.flexspline_teeth, (1e308,)),                       # -9223372036854775808
     (csfmini.torque_ratio, (1e308, 1e-3)),                      # inf
     (csfmini.load_coefficients, (1e308, 0.0, 1e308, 0.0, 0.0, 1e-3)),  # warns, (1.0, 0.45)
-    (motion.phase_peak_speed, (1.0, 1e308, 1e308)),             # inf
+    (motion_phases.phase_peak_speed, (1.0, 1e308, 1e308)),             # inf
     (motor.inertia_ratio, (1.0, 100, 5e-324, 0.0)),             # inf
     (units.to_inlb, (1e308,)),                                  # inf
 ], ids=lambda v: getattr(v, "__name__", None))
@@ -2105,7 +2105,7 @@ def test_bug_scaled_accepts_any_factor(factor):
 
 @pytest.mark.parametrize("n", [-1, True, 1.5])
 def test_bug_blocks_unchecked(n):
-    _refuses(curves.blocks, n)
+    _refuses(block_buffers.point_blocks, n)
 
 
 def test_bug_motor_margins_unchecked():
@@ -2117,7 +2117,7 @@ def test_bug_motor_figures_unused_temperature_unchecked():
 
 
 def test_bug_phases_from_motion_accepts_strings():
-    _refuses(motion.phases_from_motion, motion.MotionProfile.point_to_point(1.0, 0.3), 0.01, viscous_friction="1")
+    _refuses(motion_phases.phases_from_motion, motion.MotionProfile.point_to_point(1.0, 0.3), 0.01, viscous_friction="1")
 
 
 def test_bug_motor_checks_nan_outside_curves():

@@ -38,7 +38,8 @@ import numpy as np
 
 from ..catalog.series import SERIES
 from .._validate import as_array, broadcast, choice, guarded, in_range, result
-from ..catalog.curves import Curve, CurveFamily, CurveValue, FamilyStack, Work, blocks, curve_dir, read_curve, scratch
+from ..catalog.block_buffers import BlockBuffers, block_buffers, point_blocks
+from ..catalog.curves import Curve, CurveFamily, CurveValue, FamilyStack, curve_dir, read_curve
 from ..errors import CatalogError, InvalidInputError, OutOfRangeError
 from ..units import RPM
 from ..catalog.variants import check_variant, variant_table
@@ -85,7 +86,7 @@ def torque_ratio(load_torque, rated_torque):
     return result(T / Tr)
 
 
-def _ke_rule(compensation_coefficient, torque_ratio, out=None, w: Work | None = None):
+def _ke_rule(compensation_coefficient, torque_ratio, out=None, w: BlockBuffers | None = None):
     """Ke where α < 1 and exactly 1 from α = 1 on (figure 9's rule; unchecked arrays of one shape).
 
     With ``w`` (a block's scratch arrays) the result goes into ``out`` (which may be the input)."""
@@ -103,7 +104,7 @@ def _ke_rule(compensation_coefficient, torque_ratio, out=None, w: Work | None = 
     return out
 
 
-def _compensated_kernel(efficiency, compensation_coefficient, torque_ratio, out=None, ke_out=None, w: Work | None = None):
+def _compensated_kernel(efficiency, compensation_coefficient, torque_ratio, out=None, ke_out=None, w: BlockBuffers | None = None):
     """η = Ke · η_R for α < 1, η_R for α >= 1: the one implementation of the rule (unchecked).
 
     ``ke_out`` receives the Ke applied (the rule's); ``out`` the efficiency (either may be an input)."""
@@ -290,16 +291,16 @@ def curve_set(data_dir=None) -> CurveSet:
 
 
 # -- kernels (unchecked) ---------------------------------------------------------------------------------
-# Block functions work on one block of at most curves.BLOCK points with the scratch arrays of a
-# curves.Work and write into the output blocks; the kernels run them block after block.
-def _per_variant(values: np.ndarray, v, w: Work, name: str, m: int):
+# Block functions work on one block of at most BLOCK_POINTS points with the scratch arrays of a
+# BlockBuffers and write into the output blocks; the kernels run them block after block.
+def _per_variant(values: np.ndarray, v, w: BlockBuffers, name: str, m: int):
     """A per-variant constant for a block: a float for one variant, a scratch block for a row block."""
     if np.ndim(v) == 0:
         return float(values[v])
     return values.take(v, out=w.f(name, m), mode="clip")
 
 
-def _group(groups: np.ndarray, v, w: Work, name: str, m: int):
+def _group(groups: np.ndarray, v, w: BlockBuffers, name: str, m: int):
     """The curve group of a variant row (or of a block of rows); CatalogError for a row the data lacks."""
     if np.ndim(v) == 0:
         g = int(groups[v])
@@ -311,7 +312,7 @@ def _group(groups: np.ndarray, v, w: Work, name: str, m: int):
     return g
 
 
-def _compensation_curve_block(cs: CurveSet, alpha, w: Work, uncertainty: bool = True):
+def _compensation_curve_block(cs: CurveSet, alpha, w: BlockBuffers, uncertainty: bool = True):
     """The Ke curve (and its uncertainty) at min(α, its largest α): raw curve values, as scratch views."""
     q = w.f("ke:q", alpha.size)
     np.minimum(alpha, cs.ke.x[-1], out=q)
@@ -319,7 +320,7 @@ def _compensation_curve_block(cs: CurveSet, alpha, w: Work, uncertainty: bool = 
     return rows[0], (rows[1] if uncertainty else None)
 
 
-def _compensation_block(cs: CurveSet, alpha, w: Work, ke, uke=None) -> None:
+def _compensation_block(cs: CurveSet, alpha, w: BlockBuffers, ke, uke=None) -> None:
     """Ke (and its uncertainty) at α: the curve below α = 1; Ke = 1 and u = 0 from α = 1 on."""
     k, u = _compensation_curve_block(cs, alpha, w, uke is not None)
     _ke_rule(k, alpha, ke, w)
@@ -329,12 +330,12 @@ def _compensation_block(cs: CurveSet, alpha, w: Work, ke, uke=None) -> None:
         np.multiply(u, below, out=uke)
 
 
-def _efficiency_block(cs: CurveSet, v, n, temp, w: Work, value, u=None) -> None:
+def _efficiency_block(cs: CurveSet, v, n, temp, w: BlockBuffers, value, u=None) -> None:
     outs = [value] if u is None else [value, u]
     cs.efficiency.block_into(_group(cs.eff_group, v, w, "eff:g", n.size), n, temp, range(len(outs)), outs, w)
 
 
-def _load_efficiency_block(cs: CurveSet, v, n, temp, T, w: Work, value, u=None) -> None:
+def _load_efficiency_block(cs: CurveSet, v, n, temp, T, w: BlockBuffers, value, u=None) -> None:
     m = n.size
     _efficiency_block(cs, v, n, temp, w, value, u)
     alpha = w.f("le:alpha", m)
@@ -354,14 +355,14 @@ def _load_efficiency_block(cs: CurveSet, v, n, temp, T, w: Work, value, u=None) 
         np.sqrt(u, out=u)
 
 
-def _no_load_block(cs: CurveSet, v, n, temp, w: Work, value, u=None) -> None:
+def _no_load_block(cs: CurveSet, v, n, temp, w: BlockBuffers, value, u=None) -> None:
     m = n.size
     outs = [value] if u is None else [value, u]
     cs.no_load.block_into(_group(cs.nl_group, v, w, "nl:g", m), n, temp, range(len(outs)), outs, w)
     value += _per_variant(cs.compensation, v, w, "nl:comp", m)
 
 
-def _input_torque_block(cs: CurveSet, v, T, n, temp, w: Work, out, band=None, *, pessimistic: bool = False) -> None:
+def _input_torque_block(cs: CurveSet, v, T, n, temp, w: BlockBuffers, out, band=None, *, pessimistic: bool = False) -> None:
     """The input torque, the one place of its formula: |T| / (R η) where T > 0, the no-load
     running torque T_nl where T = 0 [N·m]. Pessimistic: η − u and T_nl + u (the curves'
     uncertainty u). ``out`` gets the nominal value (the pessimistic one if ``pessimistic``);
@@ -405,13 +406,13 @@ def _input_torque_block(cs: CurveSet, v, T, n, temp, w: Work, out, band=None, *,
             band[busy] = sub_band
 
 
-def _input_power_block(cs: CurveSet, v, T, n, temp, w: Work, out, pessimistic: bool = False) -> None:
+def _input_power_block(cs: CurveSet, v, T, n, temp, w: BlockBuffers, out, pessimistic: bool = False) -> None:
     _input_torque_block(cs, v, T, n, temp, w, out, pessimistic=pessimistic)
     out *= n
     out *= RPM
 
 
-def _power_loss_block(cs: CurveSet, v, T, n, temp, w: Work, out, pessimistic: bool = False) -> None:
+def _power_loss_block(cs: CurveSet, v, T, n, temp, w: BlockBuffers, out, pessimistic: bool = False) -> None:
     m = n.size
     _input_torque_block(cs, v, T, n, temp, w, out, pessimistic=pessimistic)
     tmp = w.f("pl:out", m)
@@ -426,8 +427,8 @@ def _run(block, cs: CurveSet, v, arrays, outputs: int, **kw) -> list[np.ndarray]
     size = arrays[0].size
     outs = [np.empty(size) for _ in range(outputs)]
     many = np.ndim(v) > 0
-    with scratch() as w:
-        for sl in blocks(size):
+    with block_buffers() as w:
+        for sl in point_blocks(size):
             block(cs, v[sl] if many else v, *(a[sl] for a in arrays), w, *(o[sl] for o in outs), **kw)
     return outs
 
@@ -442,8 +443,8 @@ def _compensation_kernel(cs: CurveSet, torque_ratio, uncertainty: bool = True):
     """(Ke, u or None) at α: the curve below α = 1, Ke = 1 and u = 0 from α = 1 on."""
     size = torque_ratio.size
     ke, u = np.empty(size), (np.empty(size) if uncertainty else None)
-    with scratch() as w:
-        for sl in blocks(size):
+    with block_buffers() as w:
+        for sl in point_blocks(size):
             _compensation_block(cs, torque_ratio[sl], w, ke[sl], None if u is None else u[sl])
     return ke, u
 

@@ -176,7 +176,7 @@ def test_stack_of_groups_and_outputs():
 
 
 def test_scalar_and_shapes_through_the_blocks():
-    from csfmini.catalog.curves import BLOCK
+    from csfmini.catalog.block_buffers import BLOCK_POINTS as BLOCK
 
     c = Curve([0.0, 1.0, 3.0, 4.0, 7.0], [1.0, 2.0, 2.5, 4.0, 4.5])
     q = np.linspace(0.0, 7.0, 5 * (BLOCK // 2 + 3)).reshape(-1, 5)

@@ -149,9 +149,9 @@ def test_scalars_arrays_and_broadcasting():
 
 
 def test_blocks_do_not_change_results():
-    """More points than one block (curves.BLOCK): the same values as point by point."""
+    """More points than one block (BLOCK_POINTS): the same values as point by point."""
     rng = np.random.default_rng(5)
-    N = csfmini.catalog.curves.BLOCK * 2 + 7
+    N = csfmini.catalog.block_buffers.BLOCK_POINTS * 2 + 7
     n, t, T = rng.uniform(500, 3500, N), rng.uniform(-10, 40, N), rng.uniform(1.0, 10.0, N)
     T[::50] = 0.0
     big = eff.input_torque(14, 80, T, n, t, pessimistic=True)
