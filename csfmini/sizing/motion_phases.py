@@ -98,11 +98,13 @@ def _torque_model(load_inertia, friction_torque, viscous_friction, gravity_torqu
             T = T + g * np.cos(theta + phi)
         if ext_fn is not None:
             try:
-                e = ext_fn(t, theta, omega)
-                e = np.broadcast_to(np.asarray(e, dtype=float), np.shape(t))
-            except (TypeError, ValueError):  # a function of scalars only: evaluate it point by point
+                e = np.broadcast_to(_returned_torques(ext_fn(t, theta, omega)), np.shape(t))
+            except (TypeError, ValueError) as exc:  # a function of scalars only: evaluate it point by point
+                if isinstance(exc, MotionError):
+                    raise
                 try:
-                    e = np.array([float(ext_fn(*args)) for args in zip(np.ravel(t), np.ravel(theta), np.ravel(omega))])
+                    e = np.array([_returned_torques(ext_fn(*args))
+                                  for args in zip(np.ravel(t), np.ravel(theta), np.ravel(omega))], dtype=float)
                 except (TypeError, ValueError) as exc:
                     raise MotionError(f"external_torque must be a number [N·m] or a function f(t, θ, ω) returning "
                                       f"torques [N·m]; calling it failed: {exc}") from None
@@ -118,6 +120,21 @@ def _torque_model(load_inertia, friction_torque, viscous_friction, gravity_torqu
         return T
 
     return torque
+
+
+def _returned_torques(e) -> np.ndarray:
+    """What an ``external_torque`` function returned, as real torques [N·m]: a complex or masked
+    result is refused by name (its imaginary part or its mask would be dropped)."""
+    if isinstance(e, np.ma.MaskedArray):
+        raise MotionError("external_torque returned a masked array: masked values are not torques; "
+                          "return real numbers [N·m] (fill or drop the masked ones)")
+    arr = np.asarray(e)
+    if arr.dtype.kind == "c":
+        raise MotionError(f"external_torque returned complex values (e.g. {arr.ravel()[0]!r}); it must return real "
+                          "torques [N·m]: the imaginary part would be dropped")
+    if arr.dtype.kind not in "fiu":
+        raise TypeError(f"not numbers: {arr.dtype}")
+    return arr.astype(float, copy=False)
 
 
 def _fine(pieces, starts, torque, n: int, varying: np.ndarray):

@@ -408,3 +408,23 @@ def test_joining_moves_does_not_resample_the_profile(monkeypatch):
     assert joined.pieces[-1].end()[0] == pytest.approx(0.0, abs=1e-12)
     monkeypatch.undo()
     assert float(np.abs(joined.velocity).max()) == pytest.approx(3.75, rel=1e-12)
+
+
+@pytest.mark.parametrize("returns", [
+    lambda t, th, om: 0.1 * np.sin(th) + 0j,              # complex array
+    lambda t, th, om: complex(0.1, 0.2),                  # complex scalar
+    lambda t, th, om: np.ma.masked_invalid(np.full(np.shape(t), 0.1)),  # masked array
+])
+def test_an_external_torque_that_returns_complex_or_masked_values_is_refused(returns):
+    """Issue 19, class 2: np.asarray(..., dtype=float) dropped the imaginary part (and a mask) of
+    what external_torque returned; the phases were then computed from the real part alone."""
+    with pytest.raises(MotionError, match="external_torque returned (complex|a masked)"):
+        phases_from_motion(MotionProfile.point_to_point(1.0, 0.3), 0.01, external_torque=returns)
+
+
+@pytest.mark.parametrize("pieces", [[1, 2], ["accelerate"], [None]])
+def test_a_profile_of_things_that_are_not_pieces_is_refused_by_name(pieces):
+    """Issue 19, class 6: MotionProfile([1, 2]) built a profile that failed later with an
+    AttributeError; the pieces are checked where they enter."""
+    with pytest.raises(MotionError, match=r"pieces\[0\] must be a JerkPiece or a SampledPiece"):
+        MotionProfile(pieces)
