@@ -162,7 +162,12 @@ class MotionSizer:
         best = self.best
         self._motor_side(best, motor, eta)
         self.numbers = self._numbers()
-        verdict = f"<b>best: {html.escape(best)}</b>" if best else "<b>no variant passes</b>"
+        if best:
+            verdict = f"<b>best: {html.escape(best)}</b>"
+        else:
+            near = self.ranked.set_index("code").loc[self.nearest]
+            verdict = (f"<b>no variant passes</b>; nearest {html.escape(self.nearest)}: {int(near['failed_checks'])} "
+                       f"checks fail, worst {html.escape(str(near['governing_check']))} (the motor check below is its)")
         if self.motor_check is not None:
             ok = bool(self.motor_check["passes"].all())
             verdict += (f"; {html.escape(motor.label)}: " + ("passes" if ok else "fails ") +
@@ -186,9 +191,16 @@ class MotionSizer:
         t = self.options.ambient_temperature
         return REFERENCE_TEMPERATURE if t is None else t
 
+    @property
+    def nearest(self) -> str | None:
+        """The variant nearest to passing when none passes (the largest smallest margin), else None."""
+        if self.ranked is None or self.ranked["passes"].any():
+            return None
+        return str(self.ranked.sort_values("min_margin", ascending=False, kind="stable").iloc[0]["code"])
+
     def _motor_side(self, best, motor, eta) -> None:
-        """The motor duty and check of the best variant (or the first ranked one when none passes)."""
-        code = best or str(self.ranked.iloc[0]["code"])
+        """The motor duty and check of the best variant (or, when none passes, the nearest one)."""
+        code = best or self.nearest
         g = gear(code)
         self.motor_code = code
         self.motor_duty = g.motor_duty(self.axis)  # the axis's duty, rotor, efficiency and temperature

@@ -109,3 +109,16 @@ def test_ranking_and_motor_check_share_one_temperature():
         row = w.ranked.set_index("code").loc[w.motor_code]
         assert not np.isnan(row["motor_rms_torque_value"]) and row["motor_rms_torque_ok"] is not None
         assert row["motor_rms_torque_value"] == pytest.approx(w.motor_check.loc["motor_rms_torque", "value"], rel=1e-12)
+
+
+def test_when_no_variant_passes_the_motor_side_is_the_nearest_variant():
+    """A move too fast for every variant: the widget names the variant with the largest smallest
+    margin and shows the motor check of that one (it showed the first ranked, the smallest size,
+    and printed "best None")."""
+    w = MotionSizer()
+    w.move_time.value = 0.3
+    assert w.best is None
+    margins = w.ranked.set_index("code")["min_margin"]
+    assert w.nearest == margins.idxmax()
+    assert w.motor_code == w.nearest
+    assert f"nearest {w.nearest}" in w.verdict.value
