@@ -22,7 +22,7 @@ from ..errors import InvalidInputError
 __all__ = [
     "DigitizeError", "ImageError", "CalibrationError", "ColorNotFoundError", "AmbiguousCurveError", "RecordError",
     "PdfError", "NoChartError", "MappingError", "MAX_IMAGE_PIXELS", "IMAGE_FORMATS", "load_image", "parse_color",
-    "Calibration", "synthetic_functions", "to_scaled",
+    "Calibration", "synthetic_functions", "to_scaled", "check_calibration", "point_array", "MAX_CONDITION",
 ]
 
 SCALES = ("linear", "log")
@@ -254,12 +254,18 @@ class Calibration:
     def from_points(cls, pixels, values, xscale: str = "linear", yscale: str = "linear", projective: bool = False) -> "Calibration":
         """Least-squares calibration from reference points.
 
+        The points must determine the map well: at least 3 distinct reference pixels (4 for a
+        projective map) that span both image directions, values that span both axes, and a map
+        whose axes are not (nearly) parallel in the image. Each is measured by a condition number
+        of the normalized problem (see :data:`MAX_CONDITION`), not by exact equality, so points
+        that are collinear up to rounding are refused as well.
+
         Parameters
         ----------
         pixels : array_like
-            (N, 2) pixel positions (column, row) of the reference points, N >= 3 (>= 4 projective).
+            (N, 2) pixel positions (column, row) of the reference points, N >= 3 (>= 4 projective) [px].
         values : array_like
-            (N, 2) their data values (x, y).
+            (N, 2) their data values (x, y) [the axes' units].
         xscale, yscale : {"linear", "log"}
             Scale of each axis.
         projective : bool
@@ -268,29 +274,64 @@ class Calibration:
         Raises
         ------
         CalibrationError
-            Too few points, collinear points, or a value <= 0 on a log axis.
+            A shape other than (N, 2), masked or complex arrays, too few distinct points, points
+            or values that do not span both axes (condition number above :data:`MAX_CONDITION`),
+            a projective map that sends part of the reference points' hull to infinity, or a
+            value <= 0 on a log axis.
+
+        Examples
+        --------
+        >>> Calibration.from_points([(100, 900), (100, 900), (100, 100)], [(0, 50), (40, 50), (0, 90)])
+        Traceback (most recent call last):
+        ...
+        csfmini.digitize.calibration.CalibrationError: pixels: an affine calibration needs at least 3 distinct reference points, got 2 distinct of 3 ((100, 900), (100, 900), (100, 100))
         """
         choice("xscale", xscale, SCALES)
         choice("yscale", yscale, SCALES)
-        px = as_array("pixels", pixels, "1").reshape(-1, 2) if np.size(pixels) else np.zeros((0, 2))
-        vals = as_array("values", values, "1").reshape(-1, 2) if np.size(values) else np.zeros((0, 2))
+        if not isinstance(projective, (bool, np.bool_)):
+            raise CalibrationError(f"projective must be True or False, got {projective!r}")
+        px = point_array("pixels", pixels)
+        vals = point_array("values", values)
+        kind = "projective" if projective else "affine"
+        article = "a projective" if projective else "an affine"
         need = 4 if projective else 3
         if len(px) != len(vals):
             raise CalibrationError(f"pixels and values need one row per reference point, got {len(px)} and {len(vals)}")
         if len(px) < need:
-            raise CalibrationError(f"a {'projective' if projective else 'affine'} calibration needs at least {need} reference points, got {len(px)}")
-        A = np.column_stack([px, np.ones(len(px))])
-        if np.linalg.matrix_rank(A, tol=1e-6 * max(1.0, np.abs(px).max())) < 3:
-            raise CalibrationError("the reference points are collinear in the image; give points that span both axes")
+            raise CalibrationError(f"pixels: {article} calibration needs at least {need} reference points, got {len(px)}")
         s = to_scaled_space(vals, xscale, yscale, "values")
-        if np.linalg.matrix_rank(np.column_stack([s, np.ones(len(s))]), tol=1e-9 * max(1.0, np.abs(s).max())) < 3:
-            raise CalibrationError("the reference values are collinear; give points that span both axes")
+        for what, pts in (("pixels", px), ("values", s)):
+            distinct = _distinct(pts)
+            if distinct < need:
+                raise CalibrationError(f"{what}: {article} calibration needs at least {need} distinct reference points, got "
+                                       f"{distinct} distinct of {len(pts)} ({_show(pts)})")
+            cond = _condition(_normalize(pts)[0])
+            if not cond <= MAX_CONDITION:
+                where, span = ("in the image", "both image directions") if what == "pixels" else (
+                    "(in log10 on a log axis)" if "log" in (xscale, yscale) else "", "both axes")
+                raise CalibrationError(f"{what}: the {len(pts)} reference {what} are collinear{' ' + where if where else ''}, or nearly: condition number "
+                                       f"{cond:.3g} of their normalized design matrix, above MAX_CONDITION = {MAX_CONDITION:.0e}; "
+                                       f"give points that span {span}")
         if projective:
-            H = homography(px, s)
+            H, sv = _dlt(px, s)
+            cond = float(sv[0] / sv[7]) if sv[7] > 0 else float("inf")
+            if not cond <= MAX_CONDITION:
+                raise CalibrationError(f"pixels: the {len(px)} reference points do not determine a projective map (three of them on "
+                                       f"one line?): condition number {cond:.3g} of the normalized DLT system, above "
+                                       f"MAX_CONDITION = {MAX_CONDITION:.0e}; give four points near the corners of the plot")
+            w = np.column_stack([px, np.ones(len(px))]) @ H[2]
+            if not (np.all(w > 0) or np.all(w < 0)) or np.abs(w).max() > MAX_CONDITION * np.abs(w).min():
+                k = int(np.argmin(np.abs(w) * np.sign(w) * np.sign(np.median(w))))
+                raise CalibrationError(f"pixels: the projective map fitted to these reference points sends pixel {px[k].tolist()} to (or "
+                                       "beyond) infinity: the values do not fit a projective view of the pixels (a point out "
+                                       "of order, or a value given to the wrong pixel?)")
         else:
+            A = np.column_stack([px, np.ones(len(px))])
             M, *_ = np.linalg.lstsq(A, s, rcond=None)  # (3, 2): [px py 1] @ M = scaled values
             H = np.vstack([M.T, [0.0, 0.0, 1.0]])
-        return cls(px, vals, xscale, yscale, "projective" if projective else "affine", H)
+        cal = cls(px, vals, xscale, yscale, kind, H)
+        cal._check_axes("pixels and values")
+        return cal
 
     @classmethod
     def from_axis_points(cls, x_pixels, x_values, y_pixels, y_values, xscale: str = "linear", yscale: str = "linear") -> "Calibration":
@@ -299,38 +340,97 @@ class Calibration:
         Each x point gives only its x value and each y point only its y value; as in
         WebPlotDigitizer, the x value is taken constant along the y axis and the y value along
         the x axis, which fixes an affine map.
+
+        Parameters
+        ----------
+        x_pixels, y_pixels : array_like
+            (2, 2) pixels (column, row) of the two points on each axis [px].
+        x_values, y_values : array_like
+            (2,) the x values of the x points and the y values of the y points [the axes' units].
+        xscale, yscale : {"linear", "log"}
+            Scale of each axis.
+
+        Raises
+        ------
+        CalibrationError
+            Wrong shapes, masked or complex arrays, an axis' two points at one pixel or with one
+            value, or axes (nearly) parallel in the image (condition number above
+            :data:`MAX_CONDITION`).
+
+        Examples
+        --------
+        >>> cal = Calibration.from_axis_points([(100, 900), (900, 900)], [0, 40], [(100, 900), (100, 100)], [50, 90])
+        >>> cal.to_data([500, 500]).round(6).tolist()
+        [20.0, 70.0]
+        >>> Calibration.from_axis_points([(100, 900), (900, 900)], [40, 40], [(100, 900), (100, 100)], [50, 90])
+        Traceback (most recent call last):
+        ...
+        csfmini.digitize.calibration.CalibrationError: x_values: the two x axis points need different values, got 40.0 and 40.0
         """
         choice("xscale", xscale, SCALES)
         choice("yscale", yscale, SCALES)
-        xp = as_array("x_pixels", x_pixels, "1").reshape(2, 2)
-        yp = as_array("y_pixels", y_pixels, "1").reshape(2, 2)
-        xv = to_scaled_space(np.column_stack([as_array("x_values", x_values, "1").ravel(), [1.0, 1.0]]), xscale, "linear", "x_values")[:, 0]
-        yv = to_scaled_space(np.column_stack([[1.0, 1.0], as_array("y_values", y_values, "1").ravel()]), "linear", yscale, "y_values")[:, 1]
-        if np.allclose(xp[0], xp[1]) or np.allclose(yp[0], yp[1]):
-            raise CalibrationError("the two points of an axis must be distinct pixels")
+        xp = point_array("x_pixels", x_pixels, 2)
+        yp = point_array("y_pixels", y_pixels, 2)
+        xv_raw = _values("x_values", x_values)
+        yv_raw = _values("y_values", y_values)
+        xv = to_scaled_space(np.column_stack([xv_raw, [1.0, 1.0]]), xscale, "linear", "x_values")[:, 0]
+        yv = to_scaled_space(np.column_stack([[1.0, 1.0], yv_raw]), "linear", yscale, "y_values")[:, 1]
+        for what, pts in (("x_pixels", xp), ("y_pixels", yp)):
+            if _distinct(pts) < 2:
+                raise CalibrationError(f"{what}: the two points of an axis must be distinct pixels, got {_show(pts)}")
+        for what, v, raw in (("x_values", xv, xv_raw), ("y_values", yv, yv_raw)):
+            if not abs(v[1] - v[0]) > 1e-9 * max(abs(v[0]), abs(v[1])):
+                raise CalibrationError(f"{what}: the two {what[0]} axis points need different values, got {float(raw[0])!r} and {float(raw[1])!r}")
         # row 1 (x): x(X1) = x1, x(X2) = x2, x(Y1) = x(Y2)
         A = np.array([[*xp[0], 1.0], [*xp[1], 1.0], [*(yp[0] - yp[1]), 0.0]])
         B = np.array([[*yp[0], 1.0], [*yp[1], 1.0], [*(xp[0] - xp[1]), 0.0]])
-        try:
-            mx = np.linalg.solve(A, [xv[0], xv[1], 0.0])
-            my = np.linalg.solve(B, [yv[0], yv[1], 0.0])
-        except np.linalg.LinAlgError:
-            raise CalibrationError("the axis points do not determine the axes (parallel axes?)") from None
+        span = max(float(np.ptp(np.vstack([xp, yp]))), 1.0)
+        scale = np.diag([1.0 / span, 1.0 / span, 1.0])
+        for what, m in (("x_pixels", A), ("y_pixels", B)):
+            cond = _condition(m @ scale)
+            if not cond <= MAX_CONDITION:
+                raise CalibrationError(f"{what}: the x axis and the y axis points do not determine the axes (parallel axes in the "
+                                       f"image?): condition number {cond:.3g}, above MAX_CONDITION = {MAX_CONDITION:.0e}")
+        mx = np.linalg.solve(A, [xv[0], xv[1], 0.0])
+        my = np.linalg.solve(B, [yv[0], yv[1], 0.0])
         H = np.vstack([mx, my, [0.0, 0.0, 1.0]])
         pixels = np.vstack([xp, yp])
         cal = cls(pixels, np.zeros((4, 2)), xscale, yscale, "affine", H)
+        cal._check_axes("x_pixels and y_pixels")
         cal.values = cal.to_data(pixels)  # each point's full (x, y): the given coordinate, and where it lies on the other axis
         return cal
 
+    def _check_axes(self, what: str) -> None:
+        """Refuse a map whose x and y change along (nearly) one image direction, or not at all, at
+        the reference pixels: its condition number (rows of the Jacobian normalized, so the
+        axes' units do not count) above MAX_CONDITION."""
+        H = self.matrix
+        if not np.isfinite(H).all():
+            raise CalibrationError(f"{what}: the fitted calibration matrix is not finite ({H.tolist()})")
+        for p in self.pixels:
+            h = H @ [p[0], p[1], 1.0]
+            J = (H[:2, :2] - np.outer(h[:2] / h[2], H[2, :2])) / h[2]  # d(scaled data)/d(pixel)
+            norms = np.sqrt((J ** 2).sum(axis=1))
+            for axis in (0, 1):
+                if not norms[axis] > 0:
+                    raise CalibrationError(f"{what}: the calibrated {'xy'[axis]} does not change across the image (the "
+                                           f"reference {'xy'[axis]} values are all equal?); give points with different "
+                                           f"{'xy'[axis]} values")
+            cond = _condition(J / norms[:, None])
+            if not cond <= MAX_CONDITION:
+                raise CalibrationError(f"{what}: the calibrated x and y axes run (nearly) parallel in the image at pixel "
+                                       f"{p.tolist()}: condition number {cond:.3g}, above MAX_CONDITION = {MAX_CONDITION:.0e}; "
+                                       "check that each value belongs to its pixel")
+
     def to_data(self, pixels) -> np.ndarray:
         """Data values (x, y) of pixels (column, row); shape (..., 2) in, (..., 2) out."""
-        p = as_array("pixels", pixels, "1")
+        p = point_array("pixels", pixels, shape=None)
         h = np.concatenate([p, np.ones(p.shape[:-1] + (1,))], axis=-1) @ self.matrix.T
         return from_scaled_space(h[..., :2] / h[..., 2:3], self.xscale, self.yscale)
 
     def to_pixels(self, values) -> np.ndarray:
         """Pixels (column, row) of data values (x, y); the inverse of :meth:`to_data`."""
-        s = to_scaled_space(as_array("values", values, "1"), self.xscale, self.yscale)
+        s = to_scaled_space(point_array("values", values, shape=None), self.xscale, self.yscale)
         h = np.concatenate([s, np.ones(s.shape[:-1] + (1,))], axis=-1) @ np.linalg.inv(self.matrix).T
         return h[..., :2] / h[..., 2:3]
 
@@ -369,14 +469,25 @@ class Calibration:
         vals = finite_array("calibration values", d["values"], (-1, 2))
         if len(px) != len(vals):
             raise RecordError(f"calibration pixels and values need one row each per point, got {len(px)} and {len(vals)}")
-        return cls(px, vals, d["xscale"], d["yscale"], d["kind"], m)
+        cal = cls(px, vals, d["xscale"], d["yscale"], d["kind"], m)
+        try:
+            cal._check_axes("calibration matrix")
+        except CalibrationError as exc:
+            raise RecordError(f"calibration: {exc}") from None
+        return cal
 
 
 def finite_array(what: str, value, shape) -> np.ndarray:
-    """A float array of the given shape (-1: any length), finite, or a RecordError naming it."""
+    """A float array of the given shape (-1: any length), finite, or a RecordError naming it.
+
+    Masked and complex arrays are refused (a mask would be dropped, an imaginary part lost)."""
+    if isinstance(value, np.ma.MaskedArray):
+        raise RecordError(f"{what} must be a plain array of numbers, got a masked array; fill or drop the masked points first")
+    if np.iscomplexobj(value) or (isinstance(value, (list, tuple)) and _has_complex(value)):
+        raise RecordError(f"{what} must be real numbers, got complex values ({_brief(value)})")
     try:
         arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise RecordError(f"{what} must be numbers, got {str(value)[:60]!r}") from None
     if shape[0] == -1 and arr.size == 0:
         arr = arr.reshape(0, *shape[1:])
@@ -387,24 +498,167 @@ def finite_array(what: str, value, shape) -> np.ndarray:
     return arr
 
 
-def homography(px: np.ndarray, s: np.ndarray) -> np.ndarray:
-    """Least-squares homography (normalized DLT) from pixels to scaled values."""
-    def normalize(p):
-        c = p.mean(axis=0)
-        d = np.sqrt(((p - c) ** 2).sum(axis=1)).mean() or 1.0
-        T = np.array([[np.sqrt(2) / d, 0, -np.sqrt(2) / d * c[0]], [0, np.sqrt(2) / d, -np.sqrt(2) / d * c[1]], [0, 0, 1]])
-        return (np.column_stack([p, np.ones(len(p))]) @ T.T)[:, :2], T
+def _brief(value) -> str:
+    """A short text of an array's first values, for messages."""
+    try:
+        flat = np.asarray(value, dtype=complex).ravel()
+    except (TypeError, ValueError):
+        return repr(value)[:60]
+    return ", ".join(str(v) for v in flat[:4].tolist()) + (", ..." if flat.size > 4 else "")
 
-    a, Ta = normalize(px)
-    b, Tb = normalize(s)
+
+def _has_complex(items) -> bool:
+    return any(_has_complex(v) if isinstance(v, (list, tuple)) else isinstance(v, (complex, np.complexfloating)) for v in items)
+
+
+#: Largest condition number accepted for a calibration's normalized problems [1]: the design
+#: matrix of the reference pixels and of the reference values (centred, scaled to unit spread),
+#: the projective (DLT) system, and the map's Jacobian with its rows scaled to unit length (so the
+#: axes' units do not count). A condition number is how much the problem amplifies a relative
+#: error: above 1e4, half a pixel of rounding in a reference point moves the curves by more than
+#: the plot. Well spread reference points give 1 to 10; collinear or repeated ones give infinity.
+MAX_CONDITION = 1e4
+
+
+def point_array(name: str, value, rows: int | None = None, *, shape="points") -> np.ndarray:
+    """Points (column, row) or (x, y) as an (N, 2) float array (``shape=None``: any (..., 2)),
+    refused by name when masked, complex, not finite, or of another shape.
+
+    Parameters
+    ----------
+    name : str
+        The argument's name, for messages.
+    value : array_like
+        The points.
+    rows : int, optional
+        The number of points required.
+
+    Examples
+    --------
+    >>> point_array("pixels", [(1, 2), (3, 4)]).tolist()
+    [[1.0, 2.0], [3.0, 4.0]]
+    >>> point_array("pixels", [[0, 0, 0], [1, 1, 1]])
+    Traceback (most recent call last):
+    ...
+    csfmini.digitize.calibration.CalibrationError: pixels must have shape (N, 2), one (column, row) or (x, y) per point, got shape (2, 3)
+    """
+    if isinstance(value, np.ma.MaskedArray):
+        raise CalibrationError(f"{name} must be a plain array of points, got a masked array (its mask would be dropped); "
+                               "fill or drop the masked points first")
+    if np.iscomplexobj(value) or (isinstance(value, (list, tuple)) and _has_complex(value)):
+        raise CalibrationError(f"{name} must be real numbers, got complex values ({_brief(value)})")
+    if isinstance(value, (list, tuple)) and len(value) == 0:
+        arr = np.zeros((0, 2))
+    else:
+        try:
+            arr = as_array(name, value, "1")
+        except InvalidInputError as exc:
+            raise CalibrationError(str(exc)) from None
+    if shape is None:
+        if arr.ndim == 0 or arr.shape[-1] != 2:
+            raise CalibrationError(f"{name} must have shape (..., 2), one (column, row) or (x, y) per point, got shape {arr.shape}")
+        return arr
+    if arr.ndim != 2 or arr.shape[1] != 2:
+        raise CalibrationError(f"{name} must have shape (N, 2), one (column, row) or (x, y) per point, got shape {arr.shape}")
+    if rows is not None and len(arr) != rows:
+        raise CalibrationError(f"{name} must hold {rows} points (shape ({rows}, 2)), got {len(arr)}")
+    return arr
+
+
+def _values(name: str, value) -> np.ndarray:
+    """Two axis values (2,), refused by name otherwise."""
+    if isinstance(value, np.ma.MaskedArray) or np.iscomplexobj(value) or (isinstance(value, (list, tuple)) and _has_complex(value)):
+        raise CalibrationError(f"{name} must be two real numbers (not masked, not complex), got {str(value)[:60]}")
+    try:
+        v = as_array(name, value, "1")
+    except InvalidInputError as exc:
+        raise CalibrationError(str(exc)) from None
+    if v.shape != (2,):
+        raise CalibrationError(f"{name} must be two values (shape (2,)), got shape {v.shape}")
+    return v
+
+
+def _show(pts: np.ndarray) -> str:
+    return ", ".join(f"({a:g}, {b:g})" for a, b in pts[:6]) + (", ..." if len(pts) > 6 else "")
+
+
+def _distinct(pts: np.ndarray) -> int:
+    """How many distinct points, two being one when closer than 1e-9 of the points' spread."""
+    spread = float(np.abs(pts - pts.mean(axis=0)).max()) if len(pts) else 0.0
+    if spread == 0.0:
+        return min(len(pts), 1)
+    key = np.round((pts - pts.mean(axis=0)) / (spread * 1e-9))
+    return len(np.unique(key, axis=0))
+
+
+def _condition(m: np.ndarray) -> float:
+    """The 2-norm condition number (largest over smallest singular value; inf when singular)."""
+    sv = np.linalg.svd(m, compute_uv=False)
+    return float(sv[0] / sv[-1]) if sv[-1] > 0 else float("inf")
+
+
+def _normalize(p: np.ndarray):
+    """Points centred at their mean and scaled to a mean distance sqrt(2) (Hartley's
+    normalization), in homogeneous form (N, 3), with the 3 x 3 transform T."""
+    c = p.mean(axis=0)
+    d = np.sqrt(((p - c) ** 2).sum(axis=1)).mean() or 1.0
+    T = np.array([[np.sqrt(2) / d, 0, -np.sqrt(2) / d * c[0]], [0, np.sqrt(2) / d, -np.sqrt(2) / d * c[1]], [0, 0, 1]])
+    return np.column_stack([p, np.ones(len(p))]) @ T.T, T
+
+
+def _dlt(px: np.ndarray, s: np.ndarray):
+    """Least-squares homography (normalized DLT) from pixels to scaled values, and the singular
+    values of the normalized system but the smallest (the eighth near zero: two solutions, the map
+    is not determined)."""
+    a, Ta = _normalize(px)
+    b, Tb = _normalize(s)
     rows = []
-    for (x, y), (u, v) in zip(a, b):
+    for (x, y, _), (u, v, _) in zip(a, b):
         rows.append([-x, -y, -1, 0, 0, 0, u * x, u * y, u])
         rows.append([0, 0, 0, -x, -y, -1, v * x, v * y, v])
-    _, _, vt = np.linalg.svd(np.asarray(rows))
+    _, sv, vt = np.linalg.svd(np.asarray(rows))  # 8 singular values for 4 points, 9 for more
     Hn = vt[-1].reshape(3, 3)
     H = np.linalg.inv(Tb) @ Hn @ Ta
-    return H / H[2, 2]
+    if H[2, 2] != 0:
+        H = H / H[2, 2]
+    return H, sv[:8]
+
+
+def homography(px: np.ndarray, s: np.ndarray) -> np.ndarray:
+    """Least-squares homography (normalized DLT) from pixels to scaled values."""
+    return _dlt(np.asarray(px, float), np.asarray(s, float))[0]
+
+
+def check_calibration(calibration, what: str = "calibration") -> "Calibration":
+    """``calibration`` if it is a :class:`Calibration` with a finite, invertible matrix; else a
+    :class:`CalibrationError` naming ``what`` and what came (None, another type, a broken matrix).
+
+    Every public function that takes a calibration calls this first.
+
+    Parameters
+    ----------
+    calibration : Calibration
+        The calibration to check.
+    what : str
+        The argument's name, for the message.
+
+    Examples
+    --------
+    >>> cal = Calibration.from_points([(100, 900), (900, 900), (100, 100)], [(0, 50), (40, 50), (0, 90)])
+    >>> check_calibration(cal) is cal
+    True
+    >>> check_calibration(None)
+    Traceback (most recent call last):
+    ...
+    csfmini.digitize.calibration.CalibrationError: calibration must be a Calibration (Calibration.from_points, from_axis_points, or a record's), got None
+    """
+    if not isinstance(calibration, Calibration):
+        got = "None" if calibration is None else f"{type(calibration).__name__} {str(calibration)[:60]!r}"
+        raise CalibrationError(f"{what} must be a Calibration (Calibration.from_points, from_axis_points, or a record's), got {got}")
+    m = np.asarray(calibration.matrix)
+    if m.shape != (3, 3) or m.dtype.kind not in "fiu" or not np.isfinite(m).all() or _condition(m) == float("inf"):
+        raise CalibrationError(f"{what}: its matrix must be a finite, invertible 3 x 3 array, got {str(calibration.matrix)[:80]}")
+    return calibration
 
 
 # -- tracing ---------------------------------------------------------------------------------------------
