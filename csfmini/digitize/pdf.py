@@ -53,7 +53,8 @@ import numpy as np
 
 from .._validate import choice
 from .calibration import (
-    MAX_IMAGE_PIXELS, SYNTHETIC_SPEEDS, Calibration, DigitizeError, NoChartError, PdfError, sha256_of, synthetic_functions,
+    MAX_IMAGE_PIXELS, SYNTHETIC_SPEEDS, Calibration, DigitizeError, NoChartError, PdfError, check_calibration, sha256_of,
+    synthetic_functions,
 )
 from .pdf_content import (  # noqa: F401  (the limits stay importable from here, as before the split)
     BEZIER_SAMPLES, MAX_CONTENT_TOKENS, MAX_INFLATED_BYTES, MAX_PATH_OPERATORS, PdfLimitError, open_pdf, read_page,
@@ -432,9 +433,7 @@ def digitization_from_pdf(cls, path, page: int = 1, figure: int = 0, *, dpi: flo
         cal = _calibration_from_axes(chart, dpi, where)
         how = "tick labels"
     else:
-        if not isinstance(calibration, Calibration):
-            raise DigitizeError(f"calibration must be a Calibration (pixels at {dpi:g} dpi), got {type(calibration).__name__}")
-        cal, how = calibration, "given"
+        cal, how = check_calibration(calibration, f"calibration (pixels at {dpi:g} dpi)"), "given"
     s = dpi / 72.0
     rec = cls(p.name, sha256_of(p), cal, {}, {"pdf": p.name, "page": int(page), "chart": chart["index"], "dpi": dpi,
                                             "frame_pt": list(chart["frame"]), "calibration_from": how})

@@ -46,7 +46,7 @@ from .._validate import as_array, choice
 from .calibration import (
     IMAGE_FORMATS, MAX_IMAGE_PIXELS, SCALES, SYNTHETIC_COLORS, SYNTHETIC_SPEEDS, AmbiguousCurveError, Calibration,
     CalibrationError, ColorNotFoundError, DigitizeError, ImageError, MappingError, NoChartError, PdfError, RecordError,
-    finite_array, homography, to_scaled_space, sha256_of, from_scaled_space, load_image, parse_color, synthetic_functions,
+    check_calibration, finite_array, homography, to_scaled_space, sha256_of, from_scaled_space, load_image, parse_color, synthetic_functions,
 )
 from .color import find_curves, trace_color
 from .export import (CURVE_COLUMNS, MAX_JSON_BYTES, MAX_JSON_DEPTH, PHYSICAL_BOUNDS, curve_file_columns, dumps_json,
@@ -122,9 +122,33 @@ class Digitization:
     datasets: dict = field(default_factory=dict)
     figure: dict = field(default_factory=dict)
 
+    def __post_init__(self) -> None:
+        check_calibration(self.calibration)  # None or a stand-in would fail later as an AttributeError
+        if not isinstance(self.datasets, dict) or not isinstance(self.figure, dict):
+            raise DigitizeError(f"datasets and figure must be dicts, got {type(self.datasets).__name__} and "
+                                f"{type(self.figure).__name__}")
+
     @classmethod
     def start(cls, image_path, calibration: Calibration, **figure) -> "Digitization":
-        """A new record for an image file (its SHA-256 is taken now)."""
+        """A new record for an image file (its SHA-256 is taken now).
+
+        Parameters
+        ----------
+        image_path : path
+            The figure's image (or PDF) file.
+        calibration : Calibration
+            Its calibration (pixels of that image).
+        **figure
+            What the figure is (catalog figure, page, axes, conditions), kept in the record.
+
+        Raises
+        ------
+        CalibrationError
+            ``calibration`` is not a :class:`Calibration` (None, a dict, ...).
+        ImageError
+            The file does not exist.
+        """
+        check_calibration(calibration)
         p = Path(image_path)
         if not p.is_file():
             raise ImageError(f"image {str(p)!r} does not exist")

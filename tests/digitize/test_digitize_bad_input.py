@@ -140,3 +140,24 @@ def test_check_calibration_refuses_a_broken_matrix():
     cal.matrix = np.zeros((3, 3))
     with pytest.raises(CalibrationError, match=r"^cal: its matrix must be a finite, invertible 3 x 3 array"):
         check_calibration(cal, "cal")
+
+
+def test_a_record_refuses_a_none_calibration(tmp_path):
+    """Digitization.start, the constructor and from_pdf(calibration=...) refuse None by name; a
+    record with None would fail only at to_json or add, as an AttributeError."""
+    from csfmini.digitize import Digitization
+    from csfmini.digitize.pdf import synthetic_pdf
+
+    image = tmp_path / "figure.png"
+    image.write_bytes(b"\x89PNG\r\n\x1a\n")
+    with pytest.raises(CalibrationError, match=r"^calibration must be a Calibration .*got None"):
+        Digitization.start(image, None)
+    with pytest.raises(CalibrationError, match=r"^calibration must be a Calibration .*got None"):
+        Digitization("figure.png", "", None)
+    pdf = tmp_path / "chart.pdf"
+    synthetic_pdf(pdf, kind="no_load")
+    with pytest.raises(CalibrationError, match=r"^calibration \(pixels at 200 dpi\) must be a Calibration .*got dict"):
+        Digitization.from_pdf(pdf, calibration={"pixels": [[0, 0]]})
+    rec = Digitization.start(image, Calibration.from_points(GOOD_PIXELS, GOOD_VALUES))
+    rec.add("clicked", [(20.0, 70.0)])
+    np.testing.assert_allclose(rec.datasets["clicked"]["pixels"], [(500.0, 500.0)], atol=1e-9)  # the inverse of (500, 500) -> (20, 70)
