@@ -386,10 +386,10 @@ class Calibration:
         B = np.array([[*yp[0], 1.0], [*yp[1], 1.0], [*(xp[0] - xp[1]), 0.0]])
         span = max(float(np.ptp(np.vstack([xp, yp]))), 1.0)
         scale = np.diag([1.0 / span, 1.0 / span, 1.0])
-        for what, m in (("x_pixels", A), ("y_pixels", B)):
+        for m in (A, B):
             cond = _condition(m @ scale)
             if not cond <= MAX_CONDITION:
-                raise CalibrationError(f"{what}: the x axis and the y axis points do not determine the axes (parallel axes in the "
+                raise CalibrationError(f"x_pixels and y_pixels: the x axis and the y axis points do not determine the axes (parallel axes in the "
                                        f"image?): condition number {cond:.3g}, above MAX_CONDITION = {MAX_CONDITION:.0e}")
         mx = np.linalg.solve(A, [xv[0], xv[1], 0.0])
         my = np.linalg.solve(B, [yv[0], yv[1], 0.0])
@@ -485,6 +485,10 @@ def finite_array(what: str, value, shape) -> np.ndarray:
         raise RecordError(f"{what} must be a plain array of numbers, got a masked array; fill or drop the masked points first")
     if np.iscomplexobj(value) or (isinstance(value, (list, tuple)) and _has_complex(value)):
         raise RecordError(f"{what} must be real numbers, got complex values ({_brief(value)})")
+    odd = _not_number(value)
+    if odd is not None:
+        raise RecordError(f"{what} must be numbers, got {odd!r} ({type(odd).__name__}); true, false and quoted "
+                          "numbers are not numbers here")
     try:
         arr = np.asarray(value, dtype=float)
     except (TypeError, ValueError, OverflowError):
@@ -505,6 +509,22 @@ def _brief(value) -> str:
     except (TypeError, ValueError):
         return repr(value)[:60]
     return ", ".join(str(v) for v in flat[:4].tolist()) + (", ..." if flat.size > 4 else "")
+
+
+def _not_number(value):
+    """The first item of a (nested) list that only looks like a number (a bool, a string, bytes),
+    or None when there is none (None itself is left to the finite check, as JSON's null)."""
+    if isinstance(value, np.ndarray):
+        if value.dtype.kind in "bUS" and value.size:
+            return value.ravel()[0].item()
+        return _not_number(value.tolist()) if value.dtype.kind == "O" else None
+    if isinstance(value, (list, tuple)):
+        for v in value:
+            bad = _not_number(v)
+            if bad is not None:
+                return bad
+        return None
+    return value if isinstance(value, (bool, np.bool_, str, bytes)) else None
 
 
 def _has_complex(items) -> bool:

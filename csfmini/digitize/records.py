@@ -35,6 +35,7 @@ are imported inside the functions that need them.
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -93,6 +94,34 @@ def _check_dataset(name, ds) -> dict:
     if not isinstance(settings, dict):
         raise RecordError(f"dataset {name!r} settings must be an object, got {type(settings).__name__}")
     return {"pixels": px.tolist(), "values": vals.tolist(), "settings": settings}
+
+
+_WPD_POINTS = ("X1", "X2", "Y1", "Y2")
+_DECIMAL = re.compile(r"\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d{1,3})?\s*")
+
+
+def _wpd_number(where: str, k: int, q: dict, key: str, text: bool = False) -> float:
+    """A calibration point's coordinate: a JSON number (px, py) or, as WebPlotDigitizer writes the
+    values the user typed, a number or a decimal string (dx, dy); real and finite, never a boolean."""
+    name = f"{where} calibration point {k + 1} ({_WPD_POINTS[k]}): {key}"
+    if key not in q:
+        raise RecordError(f"{name} is missing")
+    v = q[key]
+    if isinstance(v, str) and text:
+        if len(v) > 40 or not _DECIMAL.fullmatch(v):
+            raise RecordError(f"{name} must be a number, got the text {v[:40]!r}")
+        out = float(v)
+    elif isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise RecordError(f"{name} must be a number, got {str(v)[:40]!r} ({type(v).__name__})")
+    else:
+        try:
+            out = float(v)
+        except OverflowError:
+            raise RecordError(f"{name} must be a number that fits a float, got an integer of about "
+                              f"{int(v.bit_length() * 0.30103) + 1} digits") from None
+    if not np.isfinite(out):
+        raise RecordError(f"{name} must be finite, got {v!r}")
+    return out
 
 
 #: The columns of each curve file of ``data/curves``: x, y, uncertainty, and the parameters that
@@ -227,23 +256,32 @@ class Digitization:
         if not xy:
             raise RecordError(f"no XY axes{' named ' + repr(axes) if axes else ''} in the WebPlotDigitizer project")
         ax = xy[0]
+        where = f"WebPlotDigitizer axes {str(ax.get('name', ''))[:40]!r}"
         pts = ax.get("calibrationPoints")
         if not isinstance(pts, list) or len(pts) != 4 or not all(isinstance(q, dict) for q in pts):
             raise CalibrationError(f"WebPlotDigitizer XY axes need 4 calibration points, got {len(pts) if isinstance(pts, list) else pts!r}")
-
-        def num(q, key):
-            try:
-                v = float(q[key])
-            except (KeyError, TypeError, ValueError):
-                raise RecordError(f"WebPlotDigitizer calibration point {q!r}: {key} must be a number") from None
-            if not np.isfinite(v):
-                raise RecordError(f"WebPlotDigitizer calibration point: {key} must be finite, got {q[key]!r}")
-            return v
-
-        cal = Calibration.from_axis_points(
-            [[num(pts[0], "px"), num(pts[0], "py")], [num(pts[1], "px"), num(pts[1], "py")]], [num(pts[0], "dx"), num(pts[1], "dx")],
-            [[num(pts[2], "px"), num(pts[2], "py")], [num(pts[3], "px"), num(pts[3], "py")]], [num(pts[2], "dy"), num(pts[3], "dy")],
-            xscale="log" if ax.get("isLogX") else "linear", yscale="log" if ax.get("isLogY") else "linear")
+        flags = {}
+        for key in ("isLogX", "isLogY"):
+            flag = ax.get(key, False)
+            if not isinstance(flag, bool):
+                raise RecordError(f"{where}: {key} must be a JSON boolean (true or false), got {flag!r} "
+                                  f"({type(flag).__name__}); a string such as \"false\" would read as true")
+            flags[key] = flag
+        px = [[_wpd_number(where, k, q, "px"), _wpd_number(where, k, q, "py")] for k, q in enumerate(pts)]
+        try:
+            cal = Calibration.from_axis_points(
+                px[:2], [_wpd_number(where, 0, pts[0], "dx", text=True), _wpd_number(where, 1, pts[1], "dx", text=True)],
+                px[2:], [_wpd_number(where, 2, pts[2], "dy", text=True), _wpd_number(where, 3, pts[3], "dy", text=True)],
+                xscale="log" if flags["isLogX"] else "linear", yscale="log" if flags["isLogY"] else "linear")
+        except CalibrationError as exc:
+            names = {"x_pixels and y_pixels": "px, py of points X1, X2, Y1, Y2", "x_values": "dx of points X1 and X2", "y_values": "dy of points Y1 and Y2",
+                     "x_pixels": "px, py of points X1 and X2", "y_pixels": "px, py of points Y1 and Y2"}
+            text = str(exc)
+            for arg, name in names.items():
+                if text.startswith(arg):
+                    text = name + text[len(arg):]
+                    break
+            raise CalibrationError(f"{where} calibration: {text}") from None
         if image_path is not None:
             p = Path(image_path)
             if not p.is_file():

@@ -1,0 +1,88 @@
+"""Bad input to the digitizer's records, imports and exports, refused by name (issue 19): values
+that only look valid (a string "false", equal references, quoted numbers), huge integers in JSON,
+complex or masked data.
+"""
+
+from __future__ import annotations
+
+import copy
+import json
+
+import numpy as np
+import pytest
+
+from csfmini.digitize import CalibrationError, Digitization, RecordError
+
+# X1 (0, 100) is x = 0, X2 (100, 100) is x = 10, Y1 (0, 100) is y = 0, Y2 (0, 0) is y = 10: by hand
+# x = column / 10 and y = (100 - row) / 10, so pixel (50, 50) is (5, 5). dx and dy are strings, as
+# WebPlotDigitizer writes what the user typed.
+POINTS = [{"px": 0, "py": 100, "dx": "0", "dy": "0"}, {"px": 100, "py": 100, "dx": "10", "dy": "0"},
+          {"px": 0, "py": 100, "dx": "0", "dy": "0"}, {"px": 0, "py": 0, "dx": "0", "dy": "10"}]
+PROJECT = {"axesColl": [{"type": "XYAxes", "name": "XY", "isLogX": False, "isLogY": False, "calibrationPoints": POINTS}],
+           "datasetColl": [{"name": "A", "axesName": "XY", "data": [{"x": 50.0, "y": 50.0}, {"x": 20, "y": 90}]}]}
+
+
+def _project(axes=None, point=None, data=None):
+    d = copy.deepcopy(PROJECT)
+    d["axesColl"][0].update(axes or {})
+    for k, change in (point or {}).items():
+        d["axesColl"][0]["calibrationPoints"][k].update(change)
+    d["datasetColl"][0]["data"][0].update(data or {})
+    return d
+
+
+def test_a_sound_project_imports_with_the_hand_values():
+    rec = Digitization.from_wpd(PROJECT)
+    np.testing.assert_allclose(rec.values("A"), [(5.0, 5.0), (2.0, 1.0)], atol=1e-12)
+    # numbers instead of strings for dx, dy are read as well
+    rec = Digitization.from_wpd(_project(point={1: {"dx": 10}, 3: {"dy": 10.0}}))
+    np.testing.assert_allclose(rec.values("A")[0], (5.0, 5.0), atol=1e-12)
+
+
+@pytest.mark.parametrize("project, error, match", [
+    # the string "false" was read as true: a log x axis, every value wrong
+    (_project(axes={"isLogX": "false"}), RecordError,
+     r"^WebPlotDigitizer axes 'XY': isLogX must be a JSON boolean \(true or false\), got 'false' \(str\)"),
+    (_project(axes={"isLogY": 0}), RecordError, r"isLogY must be a JSON boolean .* got 0 \(int\)"),
+    (_project(axes={"isLogY": None}), RecordError, r"isLogY must be a JSON boolean .* got None"),
+    # equal references: a map with no x (or y) gradient
+    (_project(point={1: {"dx": "0"}}), CalibrationError,
+     r"^WebPlotDigitizer axes 'XY' calibration: dx of points X1 and X2: the two x axis points need different values, got 0.0 and 0.0"),
+    (_project(point={3: {"dy": "0.0"}}), CalibrationError, r"dy of points Y1 and Y2: the two y axis points need different values"),
+    (_project(point={1: {"px": 0, "py": 100}}), CalibrationError, r"px, py of points X1 and X2: the two points of an axis must be distinct"),
+    # Y2 put on the x axis' line (up to rounding): parallel axes
+    (_project(point={3: {"px": 50, "py": 100.0000001}}), CalibrationError,
+     r"px, py of points X1, X2, Y1, Y2: the x axis and the y axis points do not determine the axes .*condition number"),
+    # numbers that only look like numbers
+    (_project(point={3: {"px": True}}), RecordError,
+     r"calibration point 4 \(Y2\): px must be a number, got 'True' \(bool\)"),
+    (_project(point={0: {"py": "100"}}), RecordError, r"calibration point 1 \(X1\): py must be a number, got '100' \(str\)"),
+    (_project(point={1: {"dx": "ten"}}), RecordError, r"calibration point 2 \(X2\): dx must be a number, got the text 'ten'"),
+    (_project(point={1: {"dx": "nan"}}), RecordError, r"dx must be a number, got the text 'nan'"),
+    (_project(point={1: {"dx": "1e400"}}), RecordError, r"dx must be finite, got '1e400'"),
+    (_project(point={1: {"dx": True}}), RecordError, r"dx must be a number, got 'True' \(bool\)"),
+    (_project(point={2: {"px": 10 ** 400}}), RecordError, r"px must be a number that fits a float, got an integer of about 401 digits"),
+    (_project(point={2: {"dy": None}}), RecordError, r"calibration point 3 \(Y1\): dy must be a number, got 'None'"),
+    ({"axesColl": [{"type": "XYAxes", "name": "XY", "calibrationPoints": [{"px": 0, "py": 0, "dx": "0"}] * 4}]}, RecordError,
+     r"calibration point 3 \(Y1\): dy is missing"),  # X1 and X2 give no y
+    (_project(data={"x": True}), RecordError, r"^WebPlotDigitizer dataset 'A' points must be numbers, got True \(bool\)"),
+    (_project(data={"y": "50"}), RecordError, r"points must be numbers, got '50' \(str\)"),
+])
+def test_webplotdigitizer_values_that_only_look_valid_are_refused(project, error, match):
+    with pytest.raises(error, match=match) as err:
+        Digitization.from_wpd(project)
+    assert isinstance(err.value, ValueError)
+    with pytest.raises(error, match=match):  # the same from the project's JSON text
+        Digitization.from_wpd(json.dumps(project))
+
+
+def test_a_record_with_quoted_or_boolean_numbers_is_refused(tmp_path):
+    rec = Digitization.from_wpd(PROJECT)
+    d = json.loads(rec.to_json())
+    d["datasets"]["A"]["values"][0][1] = "5"
+    with pytest.raises(RecordError, match=r"^dataset 'A' values must be numbers, got '5' \(str\)"):
+        Digitization.from_json(json.dumps(d))
+    d["datasets"]["A"]["values"][0][1] = 5.0
+    d["calibration"]["pixels"][0][0] = False
+    with pytest.raises(RecordError, match=r"^calibration pixels must be numbers, got False \(bool\)"):
+        Digitization.from_json(json.dumps(d))
