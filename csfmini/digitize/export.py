@@ -7,6 +7,7 @@ from __future__ import annotations
 import datetime
 import json
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -17,7 +18,7 @@ from ..catalog.curves import CURVE_LAYOUT, CURVE_NAMES, curve_data
 from ..errors import CurveDataError
 from .calibration import DigitizeError, RecordError
 
-__all__ = ["MAX_JSON_DEPTH", "MAX_JSON_BYTES", "jsonable", "dumps_json", "loads_json", "CURVE_COLUMNS", "PHYSICAL_BOUNDS", "curve_file_columns", "write_curve_file", "write_atomic"]
+__all__ = ["MAX_JSON_DEPTH", "MAX_JSON_BYTES", "MAX_JSON_INT_DIGITS", "jsonable", "dumps_json", "loads_json", "CURVE_COLUMNS", "PHYSICAL_BOUNDS", "curve_file_columns", "write_curve_file", "write_atomic"]
 
 
 MAX_JSON_DEPTH = 16
@@ -51,10 +52,65 @@ def dumps_json(obj) -> str:
     return json.dumps(jsonable(obj), indent=1, ensure_ascii=False, allow_nan=False)
 
 
+#: Longest integer read from a JSON record [digits]: 309, the most a float holds (1.8e308). A
+#: digitization needs no larger number; a longer one (Python refuses more than 4300 digits with a
+#: bare ValueError) is refused naming the file, the line and the key.
+MAX_JSON_INT_DIGITS = 309
+
+
+class _Bad:
+    """A JSON token that is not a number csfmini reads, kept in place so its key can be named."""
+
+    def __init__(self, token: str, why: str):
+        self.token, self.why = token, why
+
+
+def _find_bad(obj, path=()):
+    if isinstance(obj, _Bad):
+        return obj, path
+    items = obj.items() if isinstance(obj, dict) else enumerate(obj) if isinstance(obj, list) else ()
+    for k, v in items:
+        found = _find_bad(v, (*path, k))
+        if found is not None:
+            return found
+    return None
+
+
 def loads_json(text: str, what: str):
-    """JSON text, refusing the invalid tokens NaN and Infinity and nesting deeper than MAX_JSON_DEPTH."""
+    r"""JSON text, refusing the invalid tokens NaN and Infinity, numbers beyond the float range
+    (integers of more than :data:`MAX_JSON_INT_DIGITS` digits) and nesting deeper than
+    MAX_JSON_DEPTH; each refusal names ``what`` (the file), the line and the key.
+
+    Parameters
+    ----------
+    text : str
+        The JSON text.
+    what : str
+        What it is, for messages (e.g. the file's path).
+
+    Examples
+    --------
+    >>> loads_json('{"a": [1, 2.5]}', "r.json")
+    {'a': [1, 2.5]}
+    >>> loads_json('{"a": 1,\n "b": [0, 1' + '0' * 400 + ']}', "r.json")
+    Traceback (most recent call last):
+    ...
+    csfmini.digitize.calibration.RecordError: r.json, line 2, key 'b/1': an integer of 401 digits, more than MAX_JSON_INT_DIGITS = 309 (beyond the float range)
+    """
     def constant(token):
-        raise RecordError(f"{what}: {token} is not valid JSON (write null for a missing number)")
+        return _Bad(token, f"{token} is not valid JSON (write null for a missing number)")
+
+    def integer(token):
+        digits = len(token.lstrip("-"))
+        if digits > MAX_JSON_INT_DIGITS:
+            return _Bad(token, f"an integer of {digits} digits, more than MAX_JSON_INT_DIGITS = {MAX_JSON_INT_DIGITS} "
+                               "(beyond the float range)")
+        return int(token)
+
+    def real(token):
+        v = float(token)
+        return v if np.isfinite(v) else _Bad(token, f"the number {token[:20]}{'...' if len(token) > 20 else ''} is beyond "
+                                                     "the float range (1.8e308)")
 
     if len(text) > MAX_JSON_BYTES:
         raise RecordError(f"{what} is {len(text)} bytes; at most MAX_JSON_BYTES = {MAX_JSON_BYTES} are read")
@@ -78,9 +134,17 @@ def loads_json(text: str, what: str):
         elif ch in "]}":
             level -= 1
     try:
-        return json.loads(text, parse_constant=constant)
+        out = json.loads(text, parse_constant=constant, parse_int=integer, parse_float=real)
     except json.JSONDecodeError as exc:
         raise RecordError(f"{what} is not valid JSON: {exc}") from None
+    found = _find_bad(out)
+    if found is not None:
+        bad, path = found
+        m = re.search(r"(?<![\w.+-])" + re.escape(bad.token) + r"(?![\w.])", text)
+        line = f", line {text.count(chr(10), 0, m.start()) + 1}" if m else ""
+        key = f", key {'/'.join(map(str, path))!r}" if path else ""  # JSON-pointer style: datasets/A/values/0/1
+        raise RecordError(f"{what}{line}{key}: {bad.why}")
+    return out
 
 
 CURVE_COLUMNS = CURVE_LAYOUT
@@ -204,7 +268,11 @@ def write_curve_file(folder, curve: str, frame: pd.DataFrame, entry: dict, *, co
     prov_path = folder / "provenance.json"
     prov = {}
     if prov_path.exists():
-        prov = loads_json(prov_path.read_text(encoding="utf-8"), str(prov_path))
+        try:
+            prov_text_old = prov_path.read_text(encoding="utf-8")
+        except UnicodeDecodeError as exc:
+            raise RecordError(f"{str(prov_path)!r} is not UTF-8 text (byte {exc.start}); fix or remove it") from None
+        prov = loads_json(prov_text_old, repr(str(prov_path)))
         if not isinstance(prov, dict):
             raise RecordError(f"{str(prov_path)!r} must hold a JSON object (curve name -> provenance); fix or remove it")
     layout = CURVE_COLUMNS[curve]

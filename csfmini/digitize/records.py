@@ -70,16 +70,21 @@ __all__ = [
 # -- the record ---------------------------------------------------------------------------------------
 RECORD_FORMAT = "csfmini-digitization/1"
 #: Deepest nesting of lists and objects accepted in a JSON record (the record itself needs 5).
-def _read_text(path_or_text, what: str) -> str:
+def _read_json(path_or_text, what: str):
+    """The JSON of a file or a text; every refusal names the file (and the line and key)."""
     if isinstance(path_or_text, (str, Path)) and not str(path_or_text).lstrip().startswith(("{", "[")):
         p = Path(path_or_text)
         if not p.is_file():
             raise RecordError(f"{what} {str(p)!r} does not exist")
         if p.stat().st_size > MAX_JSON_BYTES:
             raise RecordError(f"{what} {str(p)!r} is {p.stat().st_size} bytes; at most MAX_JSON_BYTES = {MAX_JSON_BYTES} are read")
-        return p.read_text(encoding="utf-8")
+        try:
+            text = p.read_text(encoding="utf-8")
+        except UnicodeDecodeError as exc:
+            raise RecordError(f"{what} {str(p)!r} is not UTF-8 text (byte {exc.start})") from None
+        return loads_json(text, f"{what} {str(p)!r}")
     if isinstance(path_or_text, str):
-        return path_or_text
+        return loads_json(path_or_text, what)
     raise RecordError(f"{what} must be a path or JSON text, got {type(path_or_text).__name__}")
 
 
@@ -215,7 +220,7 @@ class Digitization:
     @classmethod
     def from_json(cls, path_or_text) -> "Digitization":
         """Load a record saved by :meth:`to_json` (a path or the JSON text), checking its schema."""
-        d = loads_json(_read_text(path_or_text, "digitization record"), "digitization record")
+        d = _read_json(path_or_text, "digitization record")
         if not isinstance(d, dict):
             raise RecordError(f"a digitization record is a JSON object, got {type(d).__name__}")
         if d.get("format") != RECORD_FORMAT:
@@ -247,7 +252,7 @@ class Digitization:
         axes : str, optional
             Which XY axes of the project, by name (default: the first XY axes).
         """
-        d = project if isinstance(project, dict) else loads_json(_read_text(project, "WebPlotDigitizer project"), "WebPlotDigitizer project")
+        d = project if isinstance(project, dict) else _read_json(project, "WebPlotDigitizer project")
         if not isinstance(d, dict) or not isinstance(d.get("axesColl", []), list) or not isinstance(d.get("datasetColl", []), list):
             raise RecordError("a WebPlotDigitizer project is a JSON object with lists axesColl and datasetColl")
         xy = [a for a in d.get("axesColl", []) if isinstance(a, dict) and a.get("type") == "XYAxes"]

@@ -61,7 +61,9 @@ def test_a_sound_project_imports_with_the_hand_values():
     (_project(point={1: {"dx": "nan"}}), RecordError, r"dx must be a number, got the text 'nan'"),
     (_project(point={1: {"dx": "1e400"}}), RecordError, r"dx must be finite, got '1e400'"),
     (_project(point={1: {"dx": True}}), RecordError, r"dx must be a number, got 'True' \(bool\)"),
-    (_project(point={2: {"px": 10 ** 400}}), RecordError, r"px must be a number that fits a float, got an integer of about 401 digits"),
+    (_project(point={2: {"px": 10 ** 400}}), RecordError, 
+     r"px must be a number that fits a float, got an integer of about 401 digits"  # the dict
+     r"|^WebPlotDigitizer project, line 1, key 'axesColl/0/calibrationPoints/2/px': an integer of 401 digits"),  # its text
     (_project(point={2: {"dy": None}}), RecordError, r"calibration point 3 \(Y1\): dy must be a number, got 'None'"),
     ({"axesColl": [{"type": "XYAxes", "name": "XY", "calibrationPoints": [{"px": 0, "py": 0, "dx": "0"}] * 4}]}, RecordError,
      r"calibration point 3 \(Y1\): dy is missing"),  # X1 and X2 give no y
@@ -86,3 +88,61 @@ def test_a_record_with_quoted_or_boolean_numbers_is_refused(tmp_path):
     d["calibration"]["pixels"][0][0] = False
     with pytest.raises(RecordError, match=r"^calibration pixels must be numbers, got False \(bool\)"):
         Digitization.from_json(json.dumps(d))
+
+
+# -- numbers beyond the float range in JSON -----------------------------------------------------------------
+def _record_text():
+    from csfmini.digitize import Calibration
+
+    cal = Calibration.from_points([(100, 900), (900, 900), (100, 100)], [(0, 50), (40, 50), (0, 90)])
+    rec = Digitization("a.png", "", cal)
+    rec.add("A", [(1.0, 60.0)])
+    return rec.to_json()
+
+
+def _line_of(text: str, token: str) -> int:
+    return text[:text.index(token)].count("\n") + 1
+
+
+@pytest.mark.parametrize("token, why", [
+    ("9" * 5000, "an integer of 5000 digits, more than MAX_JSON_INT_DIGITS = 309"),  # Python refuses > 4300 digits with a bare ValueError
+    ("-" + "1" * 310, "an integer of 310 digits"),
+    ("1" + "0" * 400 + ".5", r"the number 10000000000000000000\.\.\. is beyond the float range"),
+    ("1e999", r"the number 1e999 is beyond the float range"),
+    ("NaN", "NaN is not valid JSON"),
+])
+def test_a_record_with_a_number_beyond_floats_names_file_line_and_key(tmp_path, token, why):
+    text = _record_text()
+    old = '"values": [\n    [\n     1.0'
+    assert old in text
+    bad = text.replace(old, '"values": [\n    [\n     ' + token)
+    (tmp_path / "r.json").write_text(bad)
+    line = _line_of(bad, token)
+    with pytest.raises(RecordError, match=rf"^digitization record '.*r\.json', line {line}, key 'datasets/A/values/0/0': {why}"):
+        Digitization.from_json(tmp_path / "r.json")
+    with pytest.raises(RecordError, match=rf"^digitization record, line {line}, key 'datasets/A/values/0/0': {why}"):
+        Digitization.from_json(bad)
+
+
+def test_a_309_digit_integer_is_still_a_number():
+    """10**308 has 309 digits and is a float (1e308 < 1.8e308): read, then refused only by the
+    record's own checks if it is out of place; here a figure field keeps it."""
+    from csfmini.digitize.export import loads_json
+
+    assert loads_json('{"n": 1' + "0" * 308 + "}", "t")["n"] == 10 ** 308
+
+
+def test_a_provenance_json_with_a_huge_integer_stops_the_export_naming_it(tmp_path):
+    import pandas as pd
+    from csfmini.digitize.export import write_curve_file
+
+    prov = tmp_path / "provenance.json"
+    prov.write_text('{\n "efficiency": {\n  "points": ' + "9" * 5000 + "\n }\n}\n")
+    frame = pd.DataFrame({"torque_ratio": [0.2, 1.0], "compensation_coefficient": [0.8, 1.0], "uncertainty": 0.01,
+                          "source": "digitized"})
+    with pytest.raises(RecordError, match=r"^'.*provenance\.json', line 3, key 'efficiency/points': an integer of 5000 digits"):
+        write_curve_file(tmp_path, "efficiency_compensation", frame, {})
+    assert not (tmp_path / "efficiency_compensation.csv").exists()
+    prov.write_bytes(b"\xff\xfe{}")
+    with pytest.raises(RecordError, match=r"provenance\.json' is not UTF-8 text \(byte 0\)"):
+        write_curve_file(tmp_path, "efficiency_compensation", frame, {})
