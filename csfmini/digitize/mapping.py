@@ -60,6 +60,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import shutil
 import sys
 import tempfile
@@ -160,11 +161,18 @@ def _load(mapping) -> tuple[dict, Path]:
     if not p.is_file():
         raise _err(str(p), "the mapping file does not exist")
     try:
-        data = tomllib.loads(p.read_text(encoding="utf-8"))
+        text = p.read_text(encoding="utf-8")
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise _err(str(p), f"not valid TOML: {exc}") from None
     except UnicodeDecodeError:
         raise _err(str(p), "not a UTF-8 text file") from None
+    except ValueError as exc:  # tomllib's int() refuses an integer of more than 4300 digits, naming no line
+        m = re.search(r"\d{300,}", text)
+        line = f", line {text.count(chr(10), 0, m.start()) + 1}" if m else ""
+        raise _err(f"{p}{line}", f"an integer of {len(m.group()) if m else 'too many'} digits, beyond any number a mapping "
+                                 f"needs ({str(exc).split(':')[0]})") from None
+    _check_numbers(p.name, {k: v for k, v in data.items() if k != "chart"})
     bad = sorted(set(data) - set(MAP_KEYS))
     if bad:
         raise _err(p.name, f"unknown key(s) {bad}; valid: {', '.join(MAP_KEYS)}")
@@ -174,6 +182,42 @@ def _load(mapping) -> tuple[dict, Path]:
     return data, p.parent
 
 
+def _leaves(d, path=""):
+    """(dotted key, value) of every number in a parsed TOML document."""
+    items = d.items() if isinstance(d, dict) else enumerate(d) if isinstance(d, list) else ()
+    for k, v in items:
+        key = f"{path}[{k}]" if isinstance(k, int) else f"{path}.{k}" if path else k
+        if isinstance(v, (dict, list)):
+            yield from _leaves(v, key)
+        elif isinstance(v, (int, float)):
+            yield key, v
+
+
+def _check_numbers(where: str, table: dict) -> None:
+    """Refuse, by key, a number no mapping entry can mean: NaN, inf, an integer beyond 64 bits."""
+    for key, v in _leaves(table):
+        if isinstance(v, float) and not np.isfinite(v) or isinstance(v, int) and not isinstance(v, bool) and abs(v) >= 2 ** 63:
+            text = str(v) if isinstance(v, float) or abs(v) < 10 ** 30 else f"an integer of {len(str(v))} digits"
+            raise _err(where, f"{key} = {text}: the numbers of a mapping must be finite and fit a 64-bit integer or a float")
+
+
+def _is_number(v) -> bool:
+    """A TOML number that is a finite float (never a boolean, a string or an integer beyond floats)."""
+    if isinstance(v, bool) or not isinstance(v, (int, float)):
+        return False
+    try:
+        return bool(np.isfinite(float(v)))
+    except OverflowError:
+        return False
+
+
+def _flag(where: str, key: str, v) -> bool:
+    """A TOML boolean; the string "false" (truthy) or 0 is refused by name."""
+    if not isinstance(v, bool):
+        raise _err(where, f"{key} must be true or false (a TOML boolean, unquoted), got {v!r}")
+    return v
+
+
 def _calibration(where: str, d):
 
     if not isinstance(d, dict):
@@ -181,9 +225,10 @@ def _calibration(where: str, d):
     bad = sorted(set(d) - {"pixels", "values", "xscale", "yscale", "projective"})
     if bad:
         raise _err(where, f"calibration has unknown key(s) {bad}; valid: pixels, values, xscale, yscale, projective")
+    projective = _flag(where, "calibration projective", d.get("projective", False))
     try:
         return Calibration.from_points(d.get("pixels", []), d.get("values", []), d.get("xscale", "linear"),
-                                       d.get("yscale", "linear"), bool(d.get("projective", False)))
+                                       d.get("yscale", "linear"), projective)
     except DigitizeError as exc:
         raise _err(where, f"calibration: {exc}") from None
     except ValueError as exc:
@@ -202,6 +247,10 @@ def _check_chart(k: int, c: dict, base: Path, pdf) -> dict:
         raise _err(where, f"curve {curve!r} is not a curve file; valid: {', '.join(map(repr, CURVE_COLUMNS))}")
     cols = CURVE_COLUMNS[curve]
     out = dict(c, where=where)
+    _check_numbers(where, c)
+    for key in ("image", "figure_name", "conditions", "name"):
+        if key in c and not isinstance(c[key], str):
+            raise _err(where, f"{key} must be a text (quoted), got {c[key]!r}")
     if "image" in c:
         img = base / str(c["image"])
         if not img.is_file():
@@ -222,8 +271,7 @@ def _check_chart(k: int, c: dict, base: Path, pdf) -> dict:
             raise _err(where, f"figure must be a chart index (an integer from 0), got {fig!r}")
         if "bbox" in c:
             b = c["bbox"]
-            if not (isinstance(b, list) and len(b) == 4 and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in b)
-                    and b[2] > b[0] and b[3] > b[1]):
+            if not (isinstance(b, list) and len(b) == 4 and all(_is_number(v) for v in b) and b[2] > b[0] and b[3] > b[1]):
                 raise _err(where, f"bbox must be [x0, top, x1, bottom] in pt (origin top-left) with x1 > x0 and bottom > top, got {b!r}")
     params = c.get("parameters", {})
     if not isinstance(params, dict):
@@ -249,10 +297,10 @@ def _check_chart(k: int, c: dict, base: Path, pdf) -> dict:
             raise _err(where, f"dataset {key!r}: column(s) {extra} are not in {curve}.csv; its parameters are "
                               f"{', '.join(cols['parameters']) or 'none'}")
         for p, v in have.items():
-            if isinstance(v, bool) or not isinstance(v, (int, float)) or not np.isfinite(v):
-                raise _err(where, f"dataset {key!r}: {p} must be a finite number, got {v!r}")
+            if not _is_number(v):
+                raise _err(where, f"dataset {key!r}: {p} must be a finite number, got {str(v)[:40]!r}")
     u = c.get("uncertainty")
-    if u is not None and (isinstance(u, bool) or not isinstance(u, (int, float)) or not np.isfinite(u) or u <= 0):
+    if u is not None and (not _is_number(u) or u <= 0):
         raise _err(where, f"uncertainty must be a positive number in the unit of {cols['y']}, got {u!r}")
     out["items"] = items
     return out
@@ -337,8 +385,8 @@ def _seeded(c, rec, image, cal, trace_curves):
     if len(pts) != len(items):
         raise _err(where, f"{len(pts)} seed(s) for {len(items)} dataset(s); give one seed per dataset")
     for n, p in zip(names, pts):
-        if not (isinstance(p, list) and len(p) == 2 and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in p)):
-            raise _err(where, f"seed {n!r} must be [column, row] in pixels, got {p!r}")
+        if not (isinstance(p, list) and len(p) == 2 and all(_is_number(v) for v in p)):
+            raise _err(where, f"seed {n!r} must be [column, row] in pixels (two finite numbers), got {p!r}")
     traced = trace_curves(image, cal, pts, return_pixels=True)
     for n, p, (values, pixels) in zip(names, pts, traced):
         rec.add(n, values, pixels, method="seed trace", seed=list(map(float, p)))
@@ -386,12 +434,15 @@ def digitize_map(mapping, out, *, force: bool = False) -> list[dict]:
     data, base = _load(mapping)
     name = Path(mapping).name
     pdf = None
+    for key in ("pdf", "note"):
+        if key in data and not isinstance(data[key], str):
+            raise _err(name, f"{key} must be a text (quoted), got {data[key]!r}")
     if "pdf" in data:
-        pdf = base / str(data["pdf"])
+        pdf = base / data["pdf"]
         if not pdf.is_file():
             raise _err(name, f"pdf {str(pdf)!r} does not exist")
     dpi = data.get("dpi", 200)
-    if isinstance(dpi, bool) or not isinstance(dpi, (int, float)) or not 20 <= dpi <= 1200:
+    if not _is_number(dpi) or not 20 <= dpi <= 1200:
         raise _err(name, f"dpi must be a number in [20, 1200], got {dpi!r}")
     charts = [_check_chart(k, c, base, pdf) for k, c in enumerate(data["chart"])]
     out = Path(out)
