@@ -60,7 +60,8 @@ from .pdf_content import (  # noqa: F401  (the limits stay importable from here,
     BEZIER_SAMPLES, MAX_CONTENT_TOKENS, MAX_INFLATED_BYTES, MAX_PATH_OPERATORS, PdfLimitError, open_pdf, read_page,
 )
 from .pdf_text import (
-    find_legend, join_phrases, name_curves, parse_tick_label, pdf_labels, read_axis, read_words, same_style, split_major_minor,
+    check_bbox, find_legend, join_phrases, name_curves, parse_tick_label, pdf_errors, pdf_labels, pdf_path, read_axis, read_words,
+    same_style, split_major_minor,
 )
 
 __all__ = ["pdf_figures", "render_pdf_page", "parse_tick_label", "synthetic_pdf", "name_curves", "pdf_labels", "PdfLimitError", "MAX_INFLATED_BYTES",
@@ -297,12 +298,14 @@ def pdf_figures(path, page: int = 1) -> list[dict]:
     >>> chart["y_axis"]["scale"], sorted(t["value"] for t in chart["y_axis"]["ticks"])
     ('log', [0.1, 1.0, 10.0, 100.0])
     """
+    path = pdf_path(path)
     pdf = open_pdf(path)
     try:
-        pg = read_page(pdf, page, path)
-        strokes = _strokes(pg)
-        words = read_words(pg)
-        boxes = _frames(pg, strokes)
+        with pdf_errors(f"{path.name!r} page {page}"):  # pdfplumber lays out the objects when they are first read
+            pg = read_page(pdf, page, path)
+            strokes = _strokes(pg)
+            words = read_words(pg)
+            boxes = _frames(pg, strokes)
         charts = []
         for box in boxes:
             pieces = _curve_pieces(strokes, box)
@@ -313,7 +316,8 @@ def pdf_figures(path, page: int = 1) -> list[dict]:
                 continue  # an outer box (a figure border) around a chart's frame
             charts.append(box)
         charts.sort(key=lambda b: (round(b[1] / 20), b[0]))
-        return [_chart(pg, box, strokes, words, k) for k, box in enumerate(charts)]
+        with pdf_errors(f"{path.name!r} page {page}"):
+            return [_chart(pg, box, strokes, words, k) for k, box in enumerate(charts)]
     finally:
         pdf.close()
 
@@ -341,10 +345,12 @@ def render_pdf_page(path, page: int = 1, dpi: float = 200.0) -> np.ndarray:
 
     if not (isinstance(dpi, (int, float, np.integer, np.floating)) and 20 <= float(dpi) <= 1200):
         raise DigitizeError(f"dpi must lie in [20, 1200] dots per inch, got {dpi!r}")
+    path = pdf_path(path)
     pdf = open_pdf(path)  # the same checks and messages as pdf_figures
     try:
-        pg = read_page(pdf, page, path, layout=False)  # the same limits as pdf_figures
-        w, h = float(pg.width), float(pg.height)
+        with pdf_errors(f"{path.name!r} page {page}"):
+            pg = read_page(pdf, page, path, layout=False)  # the same limits as pdf_figures
+            w, h = float(pg.width), float(pg.height)
     finally:
         pdf.close()
     scale = float(dpi) / 72.0
@@ -356,11 +362,15 @@ def render_pdf_page(path, page: int = 1, dpi: float = 200.0) -> np.ndarray:
     try:
         doc = pdfium.PdfDocument(str(path))
     except Exception as exc:  # pdfium's own errors on damaged files
-        raise PdfError(f"{str(path)!r} cannot be rendered: {exc}") from None
+        raise PdfError(f"{str(path)!r} cannot be rendered: {exc}") from exc
     try:
-        bitmap = doc[int(page) - 1].render(scale=scale)
-        arr = np.asarray(bitmap.to_numpy(), dtype=np.float32)[..., :3] / 255.0
-        if bitmap.mode in ("BGRA", "BGRX", "BGR"):
+        with pdf_errors(f"{path.name!r} page {page} (rendering)"):
+            if not int(page) <= len(doc):
+                raise PdfError(f"{path.name!r} page {page} cannot be rendered: pdfium finds {len(doc)} page(s) in the file")
+            bitmap = doc[int(page) - 1].render(scale=scale)
+            arr = np.asarray(bitmap.to_numpy(), dtype=np.float32)[..., :3] / 255.0
+            mode = bitmap.mode
+        if mode in ("BGRA", "BGRX", "BGR"):
             arr = arr[..., ::-1]
         return np.ascontiguousarray(arr)
     finally:
@@ -407,20 +417,21 @@ def digitization_from_pdf(cls, path, page: int = 1, figure: int = 0, *, dpi: flo
     if not (isinstance(dpi, (int, float, np.integer, np.floating)) and 20 <= float(dpi) <= 1200):
         raise DigitizeError(f"dpi must lie in [20, 1200] dots per inch, got {dpi!r}")
     dpi = float(dpi)
-    p = Path(path)
+    p = pdf_path(path)
+    b = check_bbox(bbox) if bbox is not None else None
+    if calibration is not None:
+        check_calibration(calibration, f"calibration (pixels at {dpi:g} dpi)")
     charts = pdf_figures(p, page)
-    if bbox is not None:
-        b = np.asarray(bbox, float).ravel()
-        if b.shape != (4,) or not np.isfinite(b).all() or b[2] <= b[0] or b[3] <= b[1]:
-            raise DigitizeError(f"bbox must be (x0, top, x1, bottom) in pt with x1 > x0 and bottom > top, got {bbox!r}")
+    if b is not None:
         pdf = open_pdf(p)
         try:
-            pg = read_page(pdf, page, p)
-            chart = _chart(pg, tuple(b), _strokes(pg), read_words(pg), -1)
+            with pdf_errors(f"{p.name!r} page {page}"):
+                pg = read_page(pdf, page, p)
+                chart = _chart(pg, b, _strokes(pg), read_words(pg), -1)
         finally:
             pdf.close()
         if not chart["curves"]:
-            raise NoChartError(f"{p.name!r} page {page}: no curve paths inside bbox {tuple(b)}")
+            raise NoChartError(f"{p.name!r} page {page}: no curve paths inside bbox {b}")
     else:
         if not charts:
             raise NoChartError(f"{p.name!r} page {page} has no charts drawn as vector paths (a scanned page? render it with "
@@ -433,7 +444,7 @@ def digitization_from_pdf(cls, path, page: int = 1, figure: int = 0, *, dpi: flo
         cal = _calibration_from_axes(chart, dpi, where)
         how = "tick labels"
     else:
-        cal, how = check_calibration(calibration, f"calibration (pixels at {dpi:g} dpi)"), "given"
+        cal, how = calibration, "given"  # checked above
     s = dpi / 72.0
     rec = cls(p.name, sha256_of(p), cal, {}, {"pdf": p.name, "page": int(page), "chart": chart["index"], "dpi": dpi,
                                             "frame_pt": list(chart["frame"]), "calibration_from": how})

@@ -21,14 +21,102 @@ May import: numpy, :mod:`csfmini.digitize.calibration` (the errors) and
 
 from __future__ import annotations
 
+import logging
+import os
 import re
+from contextlib import contextmanager
+from pathlib import Path
 
 import numpy as np
 
-from .calibration import DigitizeError
+from .calibration import DigitizeError, PdfError
 from .pdf_content import open_pdf, read_page
 
-__all__ = ["parse_tick_label", "pdf_labels", "name_curves"]
+__all__ = ["parse_tick_label", "pdf_labels", "name_curves", "pdf_path", "pdf_errors", "check_bbox"]
+
+# pdfminer logs what it repairs in a damaged file ("Could not get FontBBox ...") as warnings; with
+# no handler configured Python prints them on stderr. A NullHandler keeps them off the terminal
+# while an application that configures logging still receives them.
+logging.getLogger("pdfminer").addHandler(logging.NullHandler())
+
+#: The libraries whose exceptions on a damaged file become a PdfError naming the file.
+PDF_LIBRARIES = ("pdfminer", "pdfplumber", "pypdfium2")
+
+
+# -- arguments and errors shared by the PDF readers -------------------------------------------------------
+def pdf_path(path) -> Path:
+    """``path`` as a Path to an existing file, or a PdfError naming what came.
+
+    Examples
+    --------
+    >>> pdf_path(None)
+    Traceback (most recent call last):
+    ...
+    csfmini.digitize.calibration.PdfError: path must be a PDF file's path (str or path-like), got NoneType None
+    """
+    if not isinstance(path, (str, os.PathLike)) or isinstance(path, bytes):
+        raise PdfError(f"path must be a PDF file's path (str or path-like), got {type(path).__name__} {str(path)[:60]}")
+    p = Path(path)
+    try:
+        exists = p.is_file()
+    except (OSError, ValueError) as exc:  # a name too long for the file system, a NUL byte
+        raise PdfError(f"PDF {str(p)[:80]!r}{'...' if len(str(p)) > 80 else ''} cannot be opened: "
+                       f"{getattr(exc, 'strerror', None) or exc}") from exc
+    if not exists:
+        raise PdfError(f"PDF {str(p)[:200]!r} does not exist")
+    return p
+
+
+def _in_library(exc: BaseException) -> bool:
+    """Whether the exception was raised while a PDF library's code was running (a frame of
+    pdfminer, pdfplumber or pypdfium2 on its traceback), not by csfmini's own code."""
+    tb = exc.__traceback__
+    while tb is not None:
+        name = tb.tb_frame.f_globals.get("__name__", "")
+        if name.split(".")[0] in PDF_LIBRARIES:
+            return True
+        tb = tb.tb_next
+    return False
+
+
+@contextmanager
+def pdf_errors(where: str):
+    """Turn what pdfminer, pdfplumber or pypdfium2 raise on a damaged file into a PdfError that
+    names ``where`` (the file and page), keeping the library's exception as ``__cause__``. Errors
+    of csfmini's own code pass through unchanged."""
+    try:
+        yield
+    except DigitizeError:
+        raise
+    except Exception as exc:  # noqa: BLE001 - only those raised inside the PDF libraries, below
+        if not _in_library(exc):
+            raise
+        raise PdfError(f"{where} cannot be read: {type(exc).__name__}: {str(exc)[:200]}") from exc
+
+
+def check_bbox(bbox) -> tuple:
+    """A box (x0, top, x1, bottom) [pt] of four finite real numbers with x1 > x0 and bottom > top,
+    or a DigitizeError naming it (strings, booleans, complex or masked values included).
+
+    Examples
+    --------
+    >>> check_bbox([10, 20, 300, 200])
+    (10.0, 20.0, 300.0, 200.0)
+    """
+    msg = f"bbox must be (x0, top, x1, bottom) in pt with x1 > x0 and bottom > top, got {str(bbox)[:80]}"
+    if isinstance(bbox, np.ma.MaskedArray) or np.iscomplexobj(bbox) or not isinstance(bbox, (list, tuple, np.ndarray)):
+        raise DigitizeError(msg)
+    items = np.asarray(bbox, dtype=object).ravel().tolist()
+    if len(items) != 4 or not all(isinstance(v, (int, float, np.integer, np.floating)) and not isinstance(v, (bool, np.bool_))
+                                  for v in items):
+        raise DigitizeError(msg)
+    try:
+        b = np.asarray(items, dtype=float)
+    except OverflowError:
+        raise DigitizeError(msg) from None
+    if not np.isfinite(b).all() or b[2] <= b[0] or b[3] <= b[1]:
+        raise DigitizeError(msg)
+    return tuple(float(v) for v in b)
 
 
 _SUPERSCRIPTS = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻", "0123456789-")
@@ -281,15 +369,15 @@ def pdf_labels(path, page: int = 1, bbox=None) -> list[dict]:
     >>> "1000 r/min" in [lab["text"] for lab in pdf_labels(pdf)]
     True
     """
+    path = pdf_path(path)
+    b = check_bbox(bbox) if bbox is not None else None
     pdf = open_pdf(path)
     try:
-        phrases = join_phrases(read_words(read_page(pdf, page, path)))
+        with pdf_errors(f"{path.name!r} page {page}"):
+            phrases = join_phrases(read_words(read_page(pdf, page, path)))
     finally:
         pdf.close()
-    if bbox is not None:
-        b = np.asarray(bbox, float).ravel()
-        if b.shape != (4,) or not np.isfinite(b).all() or b[2] <= b[0] or b[3] <= b[1]:
-            raise DigitizeError(f"bbox must be (x0, top, x1, bottom) in pt with x1 > x0 and bottom > top, got {bbox!r}")
+    if b is not None:
         phrases = [w for w in phrases if w["x0"] >= b[0] and w["x1"] <= b[2] and w["top"] >= b[1] and w["bottom"] <= b[3]]
     return phrases
 
