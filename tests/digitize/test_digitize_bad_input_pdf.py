@@ -142,3 +142,27 @@ def test_a_bbox_that_only_looks_like_one_is_named(good, bbox):
 def test_a_sound_bbox_as_an_array_still_reads(good):
     """The whole page as a numpy box finds the same labels as no box."""
     assert [lab["text"] for lab in pdf_labels(good, bbox=np.array([0.0, 0.0, 1e4, 1e4]))] == [lab["text"] for lab in pdf_labels(good)]
+
+
+def test_pdfminer_repair_warnings_stay_off_stderr(good, tmp_path):
+    """A content stream whose /Length is too short makes pdfminer log "Could not get FontBBox ..."
+    for each glyph as it repairs the file; with no logging configured Python printed every line
+    on stderr (a CLI user saw hundreds). Run in a fresh interpreter: pytest's own log capture
+    would hide them here either way."""
+    import subprocess
+    import sys
+
+    data = good.read_bytes()
+    m = re.search(rb"/Length (\d{4,})", data)
+    path = tmp_path / "short.pdf"
+    path.write_bytes(data[:m.start(1)] + b"99" + data[m.end(1):])
+
+    def stderr(code: str) -> str:
+        run = subprocess.run([sys.executable, "-c", "import sys, logging; from csfmini.digitize.pdf import pdf_figures; " + code,
+                              str(path)], capture_output=True, text=True, timeout=120)
+        assert run.returncode == 0, run.stderr[-500:]
+        return run.stderr
+
+    assert stderr("pdf_figures(sys.argv[1])") == ""
+    # the same read without csfmini's NullHandler: the file does make pdfminer warn
+    assert "FontBBox" in stderr("logging.getLogger('pdfminer').handlers.clear(); pdf_figures(sys.argv[1])")
