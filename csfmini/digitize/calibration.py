@@ -540,7 +540,7 @@ def _has_complex(items) -> bool:
 MAX_CONDITION = 1e4
 
 
-def point_array(name: str, value, rows: int | None = None, *, shape="points") -> np.ndarray:
+def point_array(name: str, value, rows: int | None = None, *, shape="points", error=None) -> np.ndarray:
     """Points (column, row) or (x, y) as an (N, 2) float array (``shape=None``: any (..., 2)),
     refused by name when masked, complex, not finite, or of another shape.
 
@@ -552,6 +552,10 @@ def point_array(name: str, value, rows: int | None = None, *, shape="points") ->
         The points.
     rows : int, optional
         The number of points required.
+    shape : {"points", "point or points", None}
+        (N, 2); also one point (2,), as a (1, 2) array; or any (..., 2).
+    error : type, optional
+        The exception class raised (default :class:`CalibrationError`).
 
     Examples
     --------
@@ -562,26 +566,29 @@ def point_array(name: str, value, rows: int | None = None, *, shape="points") ->
     ...
     csfmini.digitize.calibration.CalibrationError: pixels must have shape (N, 2), one (column, row) or (x, y) per point, got shape (2, 3)
     """
+    error = CalibrationError if error is None else error
     if isinstance(value, np.ma.MaskedArray):
-        raise CalibrationError(f"{name} must be a plain array of points, got a masked array (its mask would be dropped); "
-                               "fill or drop the masked points first")
+        raise error(f"{name} must be a plain array of points, got a masked array (its mask would be dropped); "
+                    "fill or drop the masked points first")
     if np.iscomplexobj(value) or (isinstance(value, (list, tuple)) and _has_complex(value)):
-        raise CalibrationError(f"{name} must be real numbers, got complex values ({_brief(value)})")
+        raise error(f"{name} must be real numbers, got complex values ({_brief(value)})")
     if isinstance(value, (list, tuple)) and len(value) == 0:
         arr = np.zeros((0, 2))
     else:
         try:
             arr = as_array(name, value, "1")
         except InvalidInputError as exc:
-            raise CalibrationError(str(exc)) from None
+            raise error(str(exc)) from None
     if shape is None:
         if arr.ndim == 0 or arr.shape[-1] != 2:
-            raise CalibrationError(f"{name} must have shape (..., 2), one (column, row) or (x, y) per point, got shape {arr.shape}")
+            raise error(f"{name} must have shape (..., 2), one (column, row) or (x, y) per point, got shape {arr.shape}")
         return arr
+    if shape == "point or points" and arr.shape == (2,):
+        arr = arr.reshape(1, 2)
     if arr.ndim != 2 or arr.shape[1] != 2:
-        raise CalibrationError(f"{name} must have shape (N, 2), one (column, row) or (x, y) per point, got shape {arr.shape}")
+        raise error(f"{name} must have shape (N, 2), one (column, row) or (x, y) per point, got shape {arr.shape}")
     if rows is not None and len(arr) != rows:
-        raise CalibrationError(f"{name} must hold {rows} points (shape ({rows}, 2)), got {len(arr)}")
+        raise error(f"{name} must hold {rows} points (shape ({rows}, 2)), got {len(arr)}")
     return arr
 
 

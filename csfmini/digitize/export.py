@@ -259,7 +259,16 @@ def write_curve_file(folder, curve: str, frame: pd.DataFrame, entry: dict, *, co
         raise DigitizeError(f"{curve}.csv needs the column(s) {missing}; give them in parameters or uncertainty")
     if not isinstance(digits, (int, np.integer)) or isinstance(digits, bool) or not 3 <= int(digits) <= 17:
         raise DigitizeError(f"digits must be an integer number of significant digits in [3, 17], got {digits!r}")
-    values = frame[order].select_dtypes("number").to_numpy(float)
+    lay = CURVE_COLUMNS[curve]
+    numeric = [c for c in order if c in (*lay["parameters"], lay["x"], lay["y"], lay["uncertainty"])]
+    for c in numeric:
+        dtype = frame[c].dtype
+        if (pd.api.types.is_complex_dtype(dtype) or pd.api.types.is_bool_dtype(dtype)
+                or not pd.api.types.is_numeric_dtype(dtype)):
+            raise DigitizeError(f"{curve}.csv column {c!r} must be real numbers, got dtype {dtype} "
+                                f"(e.g. {str(frame[c].iloc[0])[:30] if len(frame) else 'none'}); complex, boolean and text "
+                                "values are refused, not converted")
+    values = frame[numeric].to_numpy(float, na_value=np.nan) if numeric else np.zeros((0, 0))
     if not np.isfinite(values).all():
         raise DigitizeError(f"{curve}.csv: the rows hold NaN or infinite numbers; every value must be finite")
     path = folder / f"{curve}.csv"

@@ -47,7 +47,7 @@ from .._validate import as_array, choice
 from .calibration import (
     IMAGE_FORMATS, MAX_IMAGE_PIXELS, SCALES, SYNTHETIC_COLORS, SYNTHETIC_SPEEDS, AmbiguousCurveError, Calibration,
     CalibrationError, ColorNotFoundError, DigitizeError, ImageError, MappingError, NoChartError, PdfError, RecordError,
-    check_calibration, finite_array, homography, to_scaled_space, sha256_of, from_scaled_space, load_image, parse_color, synthetic_functions,
+    check_calibration, finite_array, point_array, homography, to_scaled_space, sha256_of, from_scaled_space, load_image, parse_color, synthetic_functions,
 )
 from .color import find_curves, trace_color
 from .export import (CURVE_COLUMNS, MAX_JSON_BYTES, MAX_JSON_DEPTH, PHYSICAL_BOUNDS, curve_file_columns, dumps_json,
@@ -99,6 +99,22 @@ def _check_dataset(name, ds) -> dict:
     if not isinstance(settings, dict):
         raise RecordError(f"dataset {name!r} settings must be an object, got {type(settings).__name__}")
     return {"pixels": px.tolist(), "values": vals.tolist(), "settings": settings}
+
+
+def _uncertainty(dataset: str, column: str, u, n: int) -> np.ndarray:
+    """A dataset's uncertainty column: one real, finite, nonnegative number, or n of them."""
+    where = f"uncertainty[{column!r}] of dataset {dataset!r}"
+    if isinstance(u, np.ma.MaskedArray) or np.iscomplexobj(u) or isinstance(u, (bool, np.bool_, str, bytes)):
+        raise DigitizeError(f"{where} must be real numbers (not masked, complex, boolean or text), got {str(u)[:60]}")
+    try:
+        arr = as_array(where, u, "1", "nonnegative")
+    except ValueError as exc:
+        raise DigitizeError(str(exc)) from None
+    if arr.ndim == 0:
+        return np.full(n, float(arr))
+    if arr.size != n:
+        raise DigitizeError(f"{where} must be one value or one per point ({n}), got {arr.size}")
+    return arr.reshape(n)
 
 
 _WPD_POINTS = ("X1", "X2", "Y1", "Y2")
@@ -197,8 +213,9 @@ class Digitization:
         if name in self.datasets and not replace:
             raise DigitizeError(f"a dataset named {name!r} exists already; pass replace=True to replace it, or choose "
                                 f"another name (datasets: {', '.join(self.datasets)})")
-        v = as_array("values", values, "1").reshape(-1, 2)
-        px = self.calibration.to_pixels(v) if pixels is None else as_array("pixels", pixels, "1").reshape(-1, 2)
+        v = point_array("values", values, shape="point or points", error=DigitizeError)
+        px = self.calibration.to_pixels(v) if pixels is None else point_array("pixels", pixels, shape="point or points",
+                                                                               error=DigitizeError)
         if len(px) != len(v):
             raise DigitizeError(f"values and pixels need one row each per point, got {len(v)} and {len(px)}")
         self.datasets[name] = {"pixels": px.tolist(), "values": v.tolist(), "settings": jsonable(dict(settings))}
@@ -358,7 +375,7 @@ class Digitization:
                 raise DigitizeError(f"parameters[{name!r}] must be a dict of columns, e.g. {{'size': 8}}, got {cols!r}")
             part = {**{k: [c] * len(v) for k, c in cols.items()}, x: v[:, 0], y: v[:, 1]}
             for k, u in (uncertainty or {}).items():
-                part[k] = np.asarray(u(v), float).reshape(len(v)) if callable(u) else [u] * len(v)
+                part[k] = _uncertainty(name, k, u(v) if callable(u) else u, len(v))
             part["source"] = ["digitized"] * len(v)
             frames.append(pd.DataFrame(part))
         return pd.concat(frames, ignore_index=True)

@@ -146,3 +146,83 @@ def test_a_provenance_json_with_a_huge_integer_stops_the_export_naming_it(tmp_pa
     prov.write_bytes(b"\xff\xfe{}")
     with pytest.raises(RecordError, match=r"provenance\.json' is not UTF-8 text \(byte 0\)"):
         write_curve_file(tmp_path, "efficiency_compensation", frame, {})
+
+
+# -- complex, masked and boolean data given to a record or an export -------------------------------------------
+def _record():
+    from csfmini.digitize import Calibration
+
+    cal = Calibration.from_points([(100, 900), (900, 900), (100, 100)], [(0, 50), (40, 50), (0, 90)])
+    return Digitization("a.png", "", cal)
+
+
+@pytest.mark.parametrize("values, match", [
+    # a masked point became null in the record (tolist drops the mask)
+    (np.ma.masked_array([[1.0, 60.0], [2.0, -1e9]], mask=[[0, 0], [0, 1]]), r"^values must be a plain array of points, got a masked array"),
+    (np.array([[1.0, 60.0]]) * (1 + 1j), r"^values must be real numbers, got complex values \(\(1\+1j\), \(60\+60j\)\)"),
+    ([(1.0, 60.0), (2.0, 61.0 + 0.5j)], r"^values must be real numbers, got complex values"),
+    (np.zeros((3, 3)), r"^values must have shape \(N, 2\).* got shape \(3, 3\)"),  # numpy's "cannot reshape" before
+    ([(1.0, True)], r"^values must be a number"),
+])
+def test_a_dataset_of_masked_complex_or_misshapen_values_is_refused(values, match):
+    from csfmini.digitize import DigitizeError
+
+    rec = _record()
+    with pytest.raises(DigitizeError, match=match):
+        rec.add("A", values)
+    with pytest.raises(DigitizeError, match=match.replace("^values", "^pixels")):
+        rec.add("A", [(1.0, 60.0)] * (len(values) if np.ndim(values) == 2 else 1), pixels=values)
+    assert rec.datasets == {}
+
+
+def test_one_point_and_n_points_are_still_added():
+    """(20, 70) is pixel (500, 500) by the calibration: c = 100 + 20 x, r = 900 - 20 (y - 50)."""
+    rec = _record()
+    rec.add("one", [20.0, 70.0])
+    rec.add("two", [(20.0, 70.0), (0.0, 50.0)])
+    np.testing.assert_allclose(rec.datasets["one"]["pixels"], [(500.0, 500.0)], atol=1e-9)
+    np.testing.assert_allclose(rec.datasets["two"]["pixels"], [(500.0, 500.0), (100.0, 900.0)], atol=1e-9)
+
+
+@pytest.mark.parametrize("u, match", [
+    (0.3j, "must be real numbers"), (True, "must be real numbers"), ("0.3", "must be real numbers"),
+    (np.ma.masked_array([0.1, 0.2], mask=[0, 1]), "must be real numbers"), (-0.1, "must be >= 0"),
+    (lambda v: v[:, 1] * 1j, "must be real numbers"), (lambda v: np.ones(5), r"must be one value or one per point \(2\), got 5"),
+])
+def test_an_uncertainty_that_only_looks_valid_is_refused(u, match):
+    from csfmini.digitize import DigitizeError
+
+    rec = _record()
+    rec.add("A", [(0.2, 0.8), (1.0, 1.0)])
+    with pytest.raises(DigitizeError, match=r"^uncertainty\['uncertainty'\] of dataset 'A' " + match):
+        rec.to_frame("torque_ratio", "compensation_coefficient", {"A": {}}, uncertainty={"uncertainty": u})
+    frame = rec.to_frame("torque_ratio", "compensation_coefficient", {"A": {}}, uncertainty={"uncertainty": lambda v: 0.01 * v[:, 1]})
+    assert frame["uncertainty"].tolist() == pytest.approx([0.008, 0.01])  # 1 % of y = 0.8, 1.0
+
+
+@pytest.mark.parametrize("column, values, dtype", [
+    ("compensation_coefficient", [0.8 + 0j, 1.0], "complex128"),  # the imaginary part was dropped
+    ("torque_ratio", [True, False], "bool"),  # not checked for finiteness, written as True/False
+    ("uncertainty", ["0.01", "0.01"], "object|str"),
+])
+def test_write_curve_file_refuses_complex_boolean_and_text_columns(tmp_path, column, values, dtype):
+    import pandas as pd
+    from csfmini.digitize import DigitizeError
+    from csfmini.digitize.export import write_curve_file
+
+    frame = pd.DataFrame({"torque_ratio": [0.2, 1.0], "compensation_coefficient": [0.8, 1.0], "uncertainty": 0.01, "source": "digitized"})
+    frame[column] = values
+    with pytest.raises(DigitizeError, match=rf"^efficiency_compensation\.csv column '{column}' must be real numbers, got dtype ({dtype})"):
+        write_curve_file(tmp_path, "efficiency_compensation", frame, {})
+    assert not any(tmp_path.iterdir())
+
+
+def test_write_curve_file_refuses_a_missing_value_of_a_nullable_column(tmp_path):
+    import pandas as pd
+    from csfmini.digitize import DigitizeError
+    from csfmini.digitize.export import write_curve_file
+
+    frame = pd.DataFrame({"torque_ratio": [0.2, 1.0], "compensation_coefficient": pd.array([0.8, None], dtype="Float64"),
+                          "uncertainty": 0.01, "source": "digitized"})
+    with pytest.raises(DigitizeError, match=r"the rows hold NaN or infinite numbers"):
+        write_curve_file(tmp_path, "efficiency_compensation", frame, {})
