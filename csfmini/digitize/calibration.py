@@ -221,7 +221,9 @@ def to_scaled(values, xscale: str, yscale: str) -> np.ndarray:
     >>> to_scaled([[10.0, 2.0]], "log", "linear").tolist()
     [[1.0, 2.0]]
     """
-    return to_scaled_space(values, xscale, yscale)
+    choice("xscale", xscale, SCALES)
+    choice("yscale", yscale, SCALES)
+    return to_scaled_space(point_array("values", values, shape=None), xscale, yscale)
 
 
 def from_scaled_space(v: np.ndarray, xscale: str, yscale: str) -> np.ndarray:

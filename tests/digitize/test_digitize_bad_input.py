@@ -161,3 +161,15 @@ def test_a_record_refuses_a_none_calibration(tmp_path):
     rec = Digitization.start(image, Calibration.from_points(GOOD_PIXELS, GOOD_VALUES))
     rec.add("clicked", [(20.0, 70.0)])
     np.testing.assert_allclose(rec.datasets["clicked"]["pixels"], [(500.0, 500.0)], atol=1e-9)  # the inverse of (500, 500) -> (20, 70)
+
+
+def test_to_scaled_refuses_masked_and_complex_values():
+    """to_scaled is log10 on a log axis: (100, 5) on log-x is (2, 5); a masked or complex value is
+    refused, not scaled without its mask or imaginary part."""
+    from csfmini.digitize import to_scaled
+
+    assert to_scaled([[100.0, 5.0]], "log", "linear").tolist() == [[2.0, 5.0]]
+    with pytest.raises(CalibrationError, match="^values must be a plain array"):
+        to_scaled(np.ma.masked_array([[100.0, -5.0]], mask=[[0, 1]]), "linear", "log")
+    with pytest.raises(CalibrationError, match="^values must be real numbers"):
+        to_scaled([[100.0 + 1j, 5.0]], "log", "linear")
