@@ -35,6 +35,7 @@ are imported inside the functions that need them.
 from __future__ import annotations
 
 import json
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -46,7 +47,7 @@ from .._validate import as_array, choice
 from .calibration import (
     IMAGE_FORMATS, MAX_IMAGE_PIXELS, SCALES, SYNTHETIC_COLORS, SYNTHETIC_SPEEDS, AmbiguousCurveError, Calibration,
     CalibrationError, ColorNotFoundError, DigitizeError, ImageError, MappingError, NoChartError, PdfError, RecordError,
-    finite_array, homography, to_scaled_space, sha256_of, from_scaled_space, load_image, parse_color, synthetic_functions,
+    check_calibration, finite_array, point_array, homography, to_scaled_space, sha256_of, from_scaled_space, load_image, parse_color, synthetic_functions,
 )
 from .color import find_curves, trace_color
 from .export import (CURVE_COLUMNS, MAX_JSON_BYTES, MAX_JSON_DEPTH, PHYSICAL_BOUNDS, curve_file_columns, dumps_json,
@@ -69,16 +70,21 @@ __all__ = [
 # -- the record ---------------------------------------------------------------------------------------
 RECORD_FORMAT = "csfmini-digitization/1"
 #: Deepest nesting of lists and objects accepted in a JSON record (the record itself needs 5).
-def _read_text(path_or_text, what: str) -> str:
+def _read_json(path_or_text, what: str):
+    """The JSON of a file or a text; every refusal names the file (and the line and key)."""
     if isinstance(path_or_text, (str, Path)) and not str(path_or_text).lstrip().startswith(("{", "[")):
         p = Path(path_or_text)
         if not p.is_file():
             raise RecordError(f"{what} {str(p)!r} does not exist")
         if p.stat().st_size > MAX_JSON_BYTES:
             raise RecordError(f"{what} {str(p)!r} is {p.stat().st_size} bytes; at most MAX_JSON_BYTES = {MAX_JSON_BYTES} are read")
-        return p.read_text(encoding="utf-8")
+        try:
+            text = p.read_text(encoding="utf-8")
+        except UnicodeDecodeError as exc:
+            raise RecordError(f"{what} {str(p)!r} is not UTF-8 text (byte {exc.start})") from None
+        return loads_json(text, f"{what} {str(p)!r}")
     if isinstance(path_or_text, str):
-        return path_or_text
+        return loads_json(path_or_text, what)
     raise RecordError(f"{what} must be a path or JSON text, got {type(path_or_text).__name__}")
 
 
@@ -93,6 +99,50 @@ def _check_dataset(name, ds) -> dict:
     if not isinstance(settings, dict):
         raise RecordError(f"dataset {name!r} settings must be an object, got {type(settings).__name__}")
     return {"pixels": px.tolist(), "values": vals.tolist(), "settings": settings}
+
+
+def _uncertainty(dataset: str, column: str, u, n: int) -> np.ndarray:
+    """A dataset's uncertainty column: one real, finite, nonnegative number, or n of them."""
+    where = f"uncertainty[{column!r}] of dataset {dataset!r}"
+    if isinstance(u, np.ma.MaskedArray) or np.iscomplexobj(u) or isinstance(u, (bool, np.bool_, str, bytes)):
+        raise DigitizeError(f"{where} must be real numbers (not masked, complex, boolean or text), got {str(u)[:60]}")
+    try:
+        arr = as_array(where, u, "1", "nonnegative")
+    except ValueError as exc:
+        raise DigitizeError(str(exc)) from None
+    if arr.ndim == 0:
+        return np.full(n, float(arr))
+    if arr.size != n:
+        raise DigitizeError(f"{where} must be one value or one per point ({n}), got {arr.size}")
+    return arr.reshape(n)
+
+
+_WPD_POINTS = ("X1", "X2", "Y1", "Y2")
+_DECIMAL = re.compile(r"\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d{1,3})?\s*")
+
+
+def _wpd_number(where: str, k: int, q: dict, key: str, text: bool = False) -> float:
+    """A calibration point's coordinate: a JSON number (px, py) or, as WebPlotDigitizer writes the
+    values the user typed, a number or a decimal string (dx, dy); real and finite, never a boolean."""
+    name = f"{where} calibration point {k + 1} ({_WPD_POINTS[k]}): {key}"
+    if key not in q:
+        raise RecordError(f"{name} is missing")
+    v = q[key]
+    if isinstance(v, str) and text:
+        if len(v) > 40 or not _DECIMAL.fullmatch(v):
+            raise RecordError(f"{name} must be a number, got the text {v[:40]!r}")
+        out = float(v)
+    elif isinstance(v, bool) or not isinstance(v, (int, float)):
+        raise RecordError(f"{name} must be a number, got {str(v)[:40]!r} ({type(v).__name__})")
+    else:
+        try:
+            out = float(v)
+        except OverflowError:
+            raise RecordError(f"{name} must be a number that fits a float, got an integer of about "
+                              f"{int(v.bit_length() * 0.30103) + 1} digits") from None
+    if not np.isfinite(out):
+        raise RecordError(f"{name} must be finite, got {v!r}")
+    return out
 
 
 #: The columns of each curve file of ``data/curves``: x, y, uncertainty, and the parameters that
@@ -122,9 +172,33 @@ class Digitization:
     datasets: dict = field(default_factory=dict)
     figure: dict = field(default_factory=dict)
 
+    def __post_init__(self) -> None:
+        check_calibration(self.calibration)  # None or a stand-in would fail later as an AttributeError
+        if not isinstance(self.datasets, dict) or not isinstance(self.figure, dict):
+            raise DigitizeError(f"datasets and figure must be dicts, got {type(self.datasets).__name__} and "
+                                f"{type(self.figure).__name__}")
+
     @classmethod
     def start(cls, image_path, calibration: Calibration, **figure) -> "Digitization":
-        """A new record for an image file (its SHA-256 is taken now)."""
+        """A new record for an image file (its SHA-256 is taken now).
+
+        Parameters
+        ----------
+        image_path : path
+            The figure's image (or PDF) file.
+        calibration : Calibration
+            Its calibration (pixels of that image).
+        **figure
+            What the figure is (catalog figure, page, axes, conditions), kept in the record.
+
+        Raises
+        ------
+        CalibrationError
+            ``calibration`` is not a :class:`Calibration` (None, a dict, ...).
+        ImageError
+            The file does not exist.
+        """
+        check_calibration(calibration)
         p = Path(image_path)
         if not p.is_file():
             raise ImageError(f"image {str(p)!r} does not exist")
@@ -139,8 +213,9 @@ class Digitization:
         if name in self.datasets and not replace:
             raise DigitizeError(f"a dataset named {name!r} exists already; pass replace=True to replace it, or choose "
                                 f"another name (datasets: {', '.join(self.datasets)})")
-        v = as_array("values", values, "1").reshape(-1, 2)
-        px = self.calibration.to_pixels(v) if pixels is None else as_array("pixels", pixels, "1").reshape(-1, 2)
+        v = point_array("values", values, shape="point or points", error=DigitizeError)
+        px = self.calibration.to_pixels(v) if pixels is None else point_array("pixels", pixels, shape="point or points",
+                                                                               error=DigitizeError)
         if len(px) != len(v):
             raise DigitizeError(f"values and pixels need one row each per point, got {len(v)} and {len(px)}")
         self.datasets[name] = {"pixels": px.tolist(), "values": v.tolist(), "settings": jsonable(dict(settings))}
@@ -162,7 +237,7 @@ class Digitization:
     @classmethod
     def from_json(cls, path_or_text) -> "Digitization":
         """Load a record saved by :meth:`to_json` (a path or the JSON text), checking its schema."""
-        d = loads_json(_read_text(path_or_text, "digitization record"), "digitization record")
+        d = _read_json(path_or_text, "digitization record")
         if not isinstance(d, dict):
             raise RecordError(f"a digitization record is a JSON object, got {type(d).__name__}")
         if d.get("format") != RECORD_FORMAT:
@@ -194,7 +269,7 @@ class Digitization:
         axes : str, optional
             Which XY axes of the project, by name (default: the first XY axes).
         """
-        d = project if isinstance(project, dict) else loads_json(_read_text(project, "WebPlotDigitizer project"), "WebPlotDigitizer project")
+        d = project if isinstance(project, dict) else _read_json(project, "WebPlotDigitizer project")
         if not isinstance(d, dict) or not isinstance(d.get("axesColl", []), list) or not isinstance(d.get("datasetColl", []), list):
             raise RecordError("a WebPlotDigitizer project is a JSON object with lists axesColl and datasetColl")
         xy = [a for a in d.get("axesColl", []) if isinstance(a, dict) and a.get("type") == "XYAxes"]
@@ -203,23 +278,32 @@ class Digitization:
         if not xy:
             raise RecordError(f"no XY axes{' named ' + repr(axes) if axes else ''} in the WebPlotDigitizer project")
         ax = xy[0]
+        where = f"WebPlotDigitizer axes {str(ax.get('name', ''))[:40]!r}"
         pts = ax.get("calibrationPoints")
         if not isinstance(pts, list) or len(pts) != 4 or not all(isinstance(q, dict) for q in pts):
             raise CalibrationError(f"WebPlotDigitizer XY axes need 4 calibration points, got {len(pts) if isinstance(pts, list) else pts!r}")
-
-        def num(q, key):
-            try:
-                v = float(q[key])
-            except (KeyError, TypeError, ValueError):
-                raise RecordError(f"WebPlotDigitizer calibration point {q!r}: {key} must be a number") from None
-            if not np.isfinite(v):
-                raise RecordError(f"WebPlotDigitizer calibration point: {key} must be finite, got {q[key]!r}")
-            return v
-
-        cal = Calibration.from_axis_points(
-            [[num(pts[0], "px"), num(pts[0], "py")], [num(pts[1], "px"), num(pts[1], "py")]], [num(pts[0], "dx"), num(pts[1], "dx")],
-            [[num(pts[2], "px"), num(pts[2], "py")], [num(pts[3], "px"), num(pts[3], "py")]], [num(pts[2], "dy"), num(pts[3], "dy")],
-            xscale="log" if ax.get("isLogX") else "linear", yscale="log" if ax.get("isLogY") else "linear")
+        flags = {}
+        for key in ("isLogX", "isLogY"):
+            flag = ax.get(key, False)
+            if not isinstance(flag, bool):
+                raise RecordError(f"{where}: {key} must be a JSON boolean (true or false), got {flag!r} "
+                                  f"({type(flag).__name__}); a string such as \"false\" would read as true")
+            flags[key] = flag
+        px = [[_wpd_number(where, k, q, "px"), _wpd_number(where, k, q, "py")] for k, q in enumerate(pts)]
+        try:
+            cal = Calibration.from_axis_points(
+                px[:2], [_wpd_number(where, 0, pts[0], "dx", text=True), _wpd_number(where, 1, pts[1], "dx", text=True)],
+                px[2:], [_wpd_number(where, 2, pts[2], "dy", text=True), _wpd_number(where, 3, pts[3], "dy", text=True)],
+                xscale="log" if flags["isLogX"] else "linear", yscale="log" if flags["isLogY"] else "linear")
+        except CalibrationError as exc:
+            names = {"x_pixels and y_pixels": "px, py of points X1, X2, Y1, Y2", "x_values": "dx of points X1 and X2", "y_values": "dy of points Y1 and Y2",
+                     "x_pixels": "px, py of points X1 and X2", "y_pixels": "px, py of points Y1 and Y2"}
+            text = str(exc)
+            for arg, name in names.items():
+                if text.startswith(arg):
+                    text = name + text[len(arg):]
+                    break
+            raise CalibrationError(f"{where} calibration: {text}") from None
         if image_path is not None:
             p = Path(image_path)
             if not p.is_file():
@@ -291,7 +375,7 @@ class Digitization:
                 raise DigitizeError(f"parameters[{name!r}] must be a dict of columns, e.g. {{'size': 8}}, got {cols!r}")
             part = {**{k: [c] * len(v) for k, c in cols.items()}, x: v[:, 0], y: v[:, 1]}
             for k, u in (uncertainty or {}).items():
-                part[k] = np.asarray(u(v), float).reshape(len(v)) if callable(u) else [u] * len(v)
+                part[k] = _uncertainty(name, k, u(v) if callable(u) else u, len(v))
             part["source"] = ["digitized"] * len(v)
             frames.append(pd.DataFrame(part))
         return pd.concat(frames, ignore_index=True)
