@@ -47,6 +47,11 @@ PDF_LIBRARIES = ("pdfminer", "pdfplumber", "pypdfium2")
 def pdf_path(path) -> Path:
     """``path`` as a Path to an existing file, or a PdfError naming what came.
 
+    Parameters
+    ----------
+    path : str or path-like
+        The PDF file (bytes, None or a number are refused; so is a name the file system cannot hold).
+
     Examples
     --------
     >>> pdf_path(None)
@@ -83,7 +88,28 @@ def _in_library(exc: BaseException) -> bool:
 def pdf_errors(where: str):
     """Turn what pdfminer, pdfplumber or pypdfium2 raise on a damaged file into a PdfError that
     names ``where`` (the file and page), keeping the library's exception as ``__cause__``. Errors
-    of csfmini's own code pass through unchanged."""
+    of csfmini's own code pass through unchanged.
+
+    Parameters
+    ----------
+    where : str
+        The file and page, for the message, e.g. ``"'catalog.pdf' page 3"``.
+
+    Examples
+    --------
+    >>> import io
+    >>> from pdfminer.psparser import PSBaseParser
+    >>> with pdf_errors("'catalog.pdf' page 3"):
+    ...     PSBaseParser(io.BytesIO(b"")).nexttoken()  # pdfminer's PSEOF, raised inside pdfminer
+    Traceback (most recent call last):
+    ...
+    csfmini.digitize.calibration.PdfError: 'catalog.pdf' page 3 cannot be read: PSEOF: Unexpected EOF
+    >>> with pdf_errors("'catalog.pdf' page 3"):
+    ...     1 / 0  # not a PDF library's: passes through
+    Traceback (most recent call last):
+    ...
+    ZeroDivisionError: division by zero
+    """
     try:
         yield
     except DigitizeError:
@@ -97,6 +123,11 @@ def pdf_errors(where: str):
 def check_bbox(bbox) -> tuple:
     """A box (x0, top, x1, bottom) [pt] of four finite real numbers with x1 > x0 and bottom > top,
     or a DigitizeError naming it (strings, booleans, complex or masked values included).
+
+    Parameters
+    ----------
+    bbox : sequence of 4 numbers
+        The box [pt, origin top-left].
 
     Examples
     --------
