@@ -161,7 +161,7 @@ def _load(mapping) -> tuple[dict, Path]:
     if not p.is_file():
         raise _err(str(p), "the mapping file does not exist")
     try:
-        text = p.read_text(encoding="utf-8")
+        text = p.read_text(encoding="utf-8-sig")  # a BOM (Windows editors) is not a TOML statement
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise _err(str(p), f"not valid TOML: {exc}") from None

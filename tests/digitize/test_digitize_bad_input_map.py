@@ -76,3 +76,13 @@ def test_a_true_projective_flag_is_still_read():
         cal = digitize_map._calibration("chart 1", dict(table, projective=flag))
         assert cal.kind == kind
         np.testing.assert_allclose(cal.to_data([500, 500]), [20.0, 70.0], atol=1e-9)
+
+
+def test_a_mapping_saved_with_a_byte_order_mark_reads(tmp_path):
+    """Notepad saves UTF-8 with a BOM; tomllib took it for an invalid statement. The BOM is dropped:
+    the mapping then fails only where it should (here: its one dataset label matches no curve)."""
+    shutil.copy(PDF, tmp_path / "page.pdf")
+    text = 'pdf = "page.pdf"\n' + GOOD.replace('"500 r/min"', '"700 r/min"')
+    (tmp_path / "map.toml").write_bytes(b"\xef\xbb\xbf" + text.encode())
+    with pytest.raises(MappingError, match=r"^chart 1: dataset label '700 r/min' matches no curve"):
+        digitize_map.digitize_map(tmp_path / "map.toml", tmp_path / "out")
