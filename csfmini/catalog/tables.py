@@ -18,7 +18,7 @@ A key may repeat; :func:`source` gives each key's lines in file order. Only thes
     Publisher, catalog, the table's number and printed title, page (once, required). "p. NN
     (inferred)" where the text layer lost the page number.
 ``text``
-    The lines of the catalog text ``000_9a4279714c3452cd.txt`` the rows were transcribed from
+    The lines of the catalog text ``data/catalog/000_9a4279714c3452cd.txt`` the rows were transcribed from
     (once, required): ``lines 130-145`` or groups such as ``lines 282, 291 (Table 6), 301, 313
     (Table 9)``; a ``(label)`` names the group of lines before it, and a ``(Table N)`` label ties
     the rows whose ``table`` column is N to that group.

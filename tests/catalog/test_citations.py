@@ -12,8 +12,10 @@ For each CSV of ``data/tables``:
 Every ``data/DERIVATIONS.md#<anchor>`` cited anywhere in the repository names a heading of that
 file, and nothing in ``data/`` cites the reading notes outside the repository.
 
-The catalog text is read from ``../shared/catalog/`` beside the checkout (or
-``CSFMINI_CATALOG_TEXT``); without it the text checks skip, naming the path. The checking
+The catalog text is the repository's own copy, ``data/catalog/000_9a4279714c3452cd.txt`` (or
+``CSFMINI_CATALOG_TEXT``, to check the data against another extraction); every ``# text:``
+header names that file, and the copy is byte for byte the extraction it was taken from
+(its SHA-256 begins with the name's hash). The checking
 functions take a folder of CSVs and the text's lines, so they can be run on any version of the
 data (``python tests/test_citations.py OLD_TABLES_DIR`` prints what they find there).
 """
@@ -32,7 +34,7 @@ ROOT = Path(__file__).resolve().parents[2]
 TABLES = ROOT / "data" / "tables"
 DERIVATIONS = ROOT / "data" / "DERIVATIONS.md"
 TEXT_NAME = "000_9a4279714c3452cd.txt"
-TEXT = Path(os.environ.get("CSFMINI_CATALOG_TEXT", ROOT.parent / "shared" / "catalog" / TEXT_NAME))
+TEXT = Path(os.environ.get("CSFMINI_CATALOG_TEXT", ROOT / "data" / "catalog" / TEXT_NAME))
 
 SUPERSCRIPTS = str.maketrans("⁰¹²³⁴⁵⁶⁷⁸⁹⁻₀₁₂₃₄₅₆₇₈₉", "0123456789-0123456789")
 CITATION = re.compile(r'\blines? (\d+)(?:-(\d+))?(?:: "([^"]*)")?')
@@ -175,8 +177,7 @@ def problems_of(path: Path, lines: list[str]) -> list[str]:
 
 
 def catalog_lines() -> list[str]:
-    if not TEXT.exists():
-        pytest.skip(f"catalog text not found at {TEXT}; set CSFMINI_CATALOG_TEXT")
+    assert TEXT.exists(), f"catalog text not found at {TEXT} (the repository holds it in data/catalog/)"
     return TEXT.read_text(encoding="utf-8").split("\n")
 
 
@@ -295,3 +296,18 @@ if __name__ == "__main__":  # report on another version of the data: python test
     for p in sorted(folder.glob("*.csv")):
         for problem in problems_of(p, text_lines):
             print(f"{p.name}: {problem}")
+
+
+def test_the_catalog_text_is_in_the_repository_and_unchanged():
+    """The data cite lines of the catalog's text: the file is in the repository (the citations
+    resolve in any checkout), and it is the extraction its name records: the name's hash is the
+    first 16 hex digits of the file's SHA-256, so a line-shifting edit would show here."""
+    import hashlib
+
+    copy = ROOT / "data" / "catalog" / TEXT_NAME
+    digest = hashlib.sha256(copy.read_bytes()).hexdigest()
+    assert TEXT_NAME == f"000_{digest[:16]}.txt"
+    named = {value.split(" lines")[0].split(" line")[0].strip()
+             for path in sorted(TABLES.glob("*.csv")) for value in read_csv(path)[0].get("text", [])}
+    assert named == {TEXT_NAME}, f"# text: headers name {named}; the repository holds {TEXT_NAME}"
+

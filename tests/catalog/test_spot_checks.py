@@ -105,13 +105,12 @@ def test_input_bearings_of_the_1U():
 
 
 def _catalog_lines():
-    """The catalog text beside the checkout (``../shared/catalog``, outside the repository), as CI and developers have it."""
+    """The catalog text, the repository's copy in ``data/catalog/`` (or ``CSFMINI_CATALOG_TEXT``)."""
     import os
     from pathlib import Path
     root = Path(__file__).resolve().parents[2]
-    path = Path(os.environ.get("CSFMINI_CATALOG_TEXT", root.parent / "shared" / "catalog" / "000_9a4279714c3452cd.txt"))
-    if not path.exists():
-        pytest.skip(f"catalog text not found at {path}; set CSFMINI_CATALOG_TEXT")
+    path = Path(os.environ.get("CSFMINI_CATALOG_TEXT", root / "data" / "catalog" / "000_9a4279714c3452cd.txt"))
+    assert path.exists(), f"catalog text not found at {path} (the repository holds it in data/catalog/)"
     return path.read_text(encoding="utf-8").split("\n")
 
 
