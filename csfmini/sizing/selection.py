@@ -15,6 +15,7 @@ variants by the check that governs them instead.
 from __future__ import annotations
 
 import dataclasses
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -23,7 +24,7 @@ import pandas as pd
 from .._validate import as_array, choice
 from .checks import (CHECK, CHECKS, LIFE_CHECKS, NO_TEMPERATURE, Check, CheckReport, DutyBatch, Quantities, check,
                      evaluate, holds, margin, reduce, variant_subset)
-from .checks.registry import NO_ACCELERATION, PEAK_SPEED_ASSUMED
+from .checks.registry import NO_ACCELERATION, PEAK_SPEED_ASSUMED, one_duty_arrays
 from .axis import Axis
 from .duty import DutyCycle
 from ..catalog.variants import variant_arrays
@@ -107,13 +108,11 @@ def select(duty: "Axis | DutyCycle", options: SelectionOptions | None = None, *,
     spec = variant_subset(opts.models)
     V = len(spec["code"])
     results = evaluate(DutyBatch.from_duties([duty]), spec, opts)
-    wide = lambda m: m if m.shape == (1, V) else np.broadcast_to(m, (1, V))
-    margins = np.vstack([wide(margin(c.name, *results[c.name])) for c in CHECKS])  # (checks, V)
-    applicable = np.vstack([np.broadcast_to(results[c.name][2], (1, V)) for c in CHECKS])
+    values, limits, applicable, margins = one_duty_arrays(results, V)  # (checks, V)
     failed = ~holds(margins, applicable)
     passes = ~failed.any(axis=0)
     filled = np.where(applicable, margins, np.inf)
-    filled = np.where(applicable & np.isnan(margins), -np.inf, filled)  # an applicable NaN margin governs
+    filled[applicable & np.isnan(margins)] = -np.inf  # an applicable NaN margin governs
     governing = filled.argmin(axis=0)
     key = filled.min(axis=0)  # the average torque check always applies: never all inf
     min_margin = np.where(key == -np.inf, np.nan, key)
@@ -121,7 +120,8 @@ def select(duty: "Axis | DutyCycle", options: SelectionOptions | None = None, *,
         order = np.lexsort((spec["model_order"], -key, spec["size"], ~passes))
     else:
         order = np.lexsort((spec["model_order"], spec["size"], -key, governing, ~passes))
-    frame = _frame(spec, results, margins, applicable, passes, failed.sum(axis=0), governing, min_margin, order)
+    frame = _frame(opts.models, values, limits, margins, applicable, passes, failed.sum(axis=0), governing, min_margin,
+                   order)
     frame.attrs["life_basis"] = {"wave_generator_life": opts.life_basis, "bearing_life": "L10"}
     frame.attrs["options"] = opts
     if "_not_checked" in results:  # checks with their data but without what they need (a temperature)
@@ -200,45 +200,71 @@ def operating_point(code: str, duty: DutyCycle, ambient_temperature: float, *, s
             "efficiency_source": eff.source, "efficiency_note": ""}
 
 
-def _frame_from_columns(data: dict, length: int) -> pd.DataFrame:
-    """A DataFrame from ready-made 1-D columns of one length and final dtypes.
+@functools.cache
+def _layout() -> dict:
+    """The ranked table's fixed layout, from :data:`CHECKS` alone (built once): the column names,
+    where the float columns and the ``_ok`` columns go, the units."""
+    names = ["code", "size", "ratio", "model", "passes", "failed_checks", "governing_check", "min_margin"]
+    for c in CHECKS:
+        names += [f"{c.name}_{part}" for part in ("value", "limit", "margin", "ok")]
+    at = {name: i for i, name in enumerate(names)}
+    floats = ["min_margin"] + [f"{c.name}_{part}" for c in CHECKS for part in ("value", "limit", "margin")]
+    return {"columns": pd.Index(names), "names": names, "at": at,
+            "floats": np.array([at[k] for k in floats]), "ints": np.array([at["size"], at["ratio"], at["failed_checks"]]),
+            "oks": [at[f"{c.name}_ok"] for c in CHECKS],
+            "units": {f"{c.name}_{part}": c.unit for c in CHECKS for part in ("value", "limit")}}
 
-    pandas' public constructor re-validates each of the 76 columns, which alone costs more than
-    the whole selection (1.3 ms of a 2 ms budget in pandas 3.1). The columns here are already
-    clean, so the internal ``DataFrame._from_arrays`` without re-validation builds the same frame
-    in half the time (tests/test_selection.py compares the two); the public constructor serves if
-    a pandas release drops it.
+
+@functools.cache
+def _variant_columns(models: tuple[str, ...] | None) -> tuple:
+    """The codes and models of :func:`variant_subset` as ``str`` arrays, and the size and ratio as int (built once)."""
+    spec = variant_subset(models)
+    return (pd.array(spec["code"], dtype="str"), pd.array(spec["model"], dtype="str"),
+            np.vstack([spec["size"], spec["ratio"]]).astype(int))
+
+
+def _frame_from_blocks(blocks: list, columns: pd.Index, length: int, data) -> pd.DataFrame:
+    """A DataFrame from its blocks: (2-D array (columns, rows) or 1-D extension array, placement).
+
+    pandas' constructor re-validates and re-groups each of the ~100 columns, which alone costs
+    more than the checks; the blocks here are already clean and of their final dtypes, so
+    ``pandas.api.internals.create_dataframe_from_blocks`` (pandas >= 2.3) takes them as they
+    are (tests/sizing/test_selection.py compares the two). ``data()`` gives the columns for the
+    public constructor, used where that function is missing.
     """
     try:
-        return pd.DataFrame._from_arrays(list(data.values()), columns=list(data), index=pd.RangeIndex(length),
-                                         verify_integrity=False)
-    except (AttributeError, TypeError):  # pragma: no cover - depends on the pandas version
-        return pd.DataFrame(data)
+        make = pd.api.internals.create_dataframe_from_blocks
+    except AttributeError:  # pragma: no cover - depends on the pandas version
+        return pd.DataFrame(data())
+    return make(blocks, index=pd.RangeIndex(length), columns=columns.view())
 
 
-def _frame(spec, results, margins, applicable, passes, fails, governing, min_margin, order) -> pd.DataFrame:
-    """The ranked table, columns in the documented order (check by check)."""
-    V = len(order)
-    row = lambda x: x[0] if x.shape[-1] == V else np.repeat(x[0], V)  # (1, 1) or (1, V) -> (V,)
-    columns = [min_margin]
-    for i, c in enumerate(CHECKS):
-        value, limit, _ = results[c.name]
-        columns += [row(value), row(limit), margins[i]]
-    numbers = np.column_stack(columns)[order]
-    data = {
-        "code": pd.array(spec["code"].take(order), dtype="str"), "size": spec["size"][order].astype(int),
-        "ratio": spec["ratio"][order].astype(int), "model": pd.array(spec["model"].take(order), dtype="str"),
-        "passes": passes[order], "failed_checks": fails[order].astype(int),
-        "governing_check": _CHECK_NAMES.take(governing[order]),
-    }
-    data["min_margin"] = numbers[:, 0]
-    for i, c in enumerate(CHECKS):
-        for j, part in enumerate(("value", "limit", "margin")):
-            data[f"{c.name}_{part}"] = numbers[:, 1 + 3 * i + j]
-        m, a = margins[i][order], applicable[i][order]
-        data[f"{c.name}_ok"] = pd.arrays.BooleanArray(np.asarray(m >= 0), ~a)
-    frame = _frame_from_columns(data, V)
-    frame.attrs["units"] = {f"{c.name}_{part}": c.unit for c in CHECKS for part in ("value", "limit")}
+def _frame(models, values, limits, margins, applicable, passes, fails, governing, min_margin, order) -> pd.DataFrame:
+    """The ranked table, columns in the documented order (check by check), rows in ``order``."""
+    lay = _layout()
+    codes, model, ints = _variant_columns(models)
+    C, V = len(CHECKS), len(order)
+    numbers = np.empty((1 + 3 * C, V))  # the float block: min_margin, then value, limit, margin of each check
+    numbers[0] = min_margin
+    numbers[1::3], numbers[2::3], numbers[3::3] = values, limits, margins
+    numbers = numbers[:, order]
+    whole = np.vstack([ints[:, order], fails[order]])
+    ok, unknown = (margins >= 0)[:, order], ~applicable[:, order]
+    oks = [pd.arrays.BooleanArray(ok[i], unknown[i]) for i in range(C)]
+    strings = (codes.take(order), model.take(order), _CHECK_NAMES.take(governing[order]))
+    blocks = [(numbers, lay["floats"]), (whole, lay["ints"]), (passes[order].reshape(1, V), np.array([lay["at"]["passes"]]))]
+    blocks += [(a, np.array([lay["at"][k]])) for a, k in zip(strings, ("code", "model", "governing_check"))]
+    blocks += [(a, np.array([i])) for a, i in zip(oks, lay["oks"])]
+
+    def data() -> dict:
+        cols = {}
+        for arr, at in blocks:
+            for j, i in enumerate(at):
+                cols[lay["names"][i]] = arr[j] if isinstance(arr, np.ndarray) else arr
+        return {k: cols[k] for k in lay["names"]}
+
+    frame = _frame_from_blocks(blocks, lay["columns"], V, data)
+    frame.attrs["units"] = dict(lay["units"])
     return frame
 
 

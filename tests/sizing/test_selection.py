@@ -172,23 +172,31 @@ def test_gear_check_needs_a_full_code_and_known_options():
         csfmini.gear("CSF-11-50-1U").check(pick_and_place(), life=5)
 
 
-def test_fast_frame_constructor_builds_what_the_public_one_builds():
-    from csfmini.sizing import selection
-    captured = {}
-    real = selection._frame_from_columns
+def test_fast_frame_constructor_builds_what_the_public_one_builds(monkeypatch):
+    """The table built from its blocks equals the public constructor's from the same columns (the
+    fallback where pandas lacks create_dataframe_from_blocks), dtypes, column index and all."""
+    d = pick_and_place(radial_load=50.0, radial_arm=0.02)
+    for options in ({}, {"rank_by": "governing", "models": ("2XH-J",), "max_windup": 2e-3}):
+        fast = csfmini.select(d, **options)
+        with monkeypatch.context() as m:
+            m.delattr(pd.api.internals, "create_dataframe_from_blocks")
+            public = csfmini.select(d, **options)
+        pd.testing.assert_frame_equal(fast, public, check_flags=False, check_exact=True)
+        assert list(fast.dtypes) == list(public.dtypes) and fast.attrs.keys() == public.attrs.keys()
+        assert str(fast["code"].dtype) == "str" and fast["passes"].dtype == bool
+        assert str(fast["peak_torque_ok"].dtype) == "boolean" and fast["size"].dtype == np.int64
 
-    def spy(data, length):
-        captured["data"] = dict(data)
-        return real(data, length)
 
-    selection._frame_from_columns = spy
-    try:
-        fast = csfmini.select(pick_and_place())
-    finally:
-        selection._frame_from_columns = real
-    public = pd.DataFrame(captured["data"])
-    pd.testing.assert_frame_equal(fast, public, check_flags=False)
-    assert str(fast["code"].dtype) == "str" and fast["passes"].dtype == bool
+def test_tables_do_not_share_their_columns_or_attrs():
+    """The layout is built once, but each table owns its column index, its units and its data."""
+    d = pick_and_place()
+    first = csfmini.select(d)
+    first.columns.name = "renamed"
+    first.attrs["units"]["peak_torque_value"] = "kN·m"
+    first.loc[0, "peak_torque_value"] = -1.0
+    second = csfmini.select(d)
+    assert second.columns.name is None and second.attrs["units"]["peak_torque_value"] == "N·m"
+    assert second.loc[0, "peak_torque_value"] > 0
 
 
 def test_select_reports_efficiency_at_an_ambient_temperature():

@@ -37,7 +37,7 @@ from ..options import REFERENCE_TEMPERATURE, SelectionOptions, static_safety_lim
 from .batch import DutyBatch
 
 __all__ = ["Check", "CHECKS", "CHECK", "LIFE_CHECKS", "Quantities", "evaluate", "margin", "holds", "reduce",
-           "check_table", "NO_TEMPERATURE", "NO_ACCELERATION", "PEAK_SPEED_ASSUMED"]
+           "one_duty_arrays", "check_table", "NO_TEMPERATURE", "NO_ACCELERATION", "PEAK_SPEED_ASSUMED"]
 
 _quiet = functools.partial(np.errstate, divide="ignore", invalid="ignore", over="ignore")  # a fresh one per `with`
 NAN, YES, NO = np.array([[np.nan]]), np.array([[True]]), np.array([[False]])
@@ -584,6 +584,8 @@ CHECKS: tuple[Check, ...] = (
           needs="the input shaft loads (DutyCycle input_radial_load, input_axial_load)", skip=_no_input_loads),
 )
 CHECK = {c.name: c for c in CHECKS}
+#: (checks, 1) True where a check's limit is an upper one, in the order of :data:`CHECKS`
+UPPER = np.array([[c.upper] for c in CHECKS])
 #: which life basis each life check uses
 LIFE_CHECKS = ("wave_generator_life", "bearing_life")
 
@@ -671,6 +673,36 @@ def margin(name: str, value, limit, applicable) -> np.ndarray:
     if np.all(applicable):
         return m
     return np.where(applicable, m, np.nan)
+
+
+def one_duty_arrays(results: dict, V: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Value, limit, applicable and margin of every check for one duty, each (checks, V), rows in
+    the order of :data:`CHECKS`: :func:`margin` of all checks in one pass (the same numbers).
+
+    Parameters
+    ----------
+    results : dict
+        As :func:`evaluate` returns it for a batch of one duty.
+    V : int
+        The number of variants.
+
+    Examples
+    --------
+    >>> from csfmini.sizing.checks import variant_subset
+    >>> from csfmini import DutyCycle
+    >>> out = evaluate(DutyBatch.from_duties([DutyCycle([2.0], [10.0], [1.0])]), variant_subset(), SelectionOptions())
+    >>> value, limit, applicable, m = one_duty_arrays(out, 39)
+    >>> m.shape == (len(CHECKS), 39), bool(m[0, 0] == margin("average_torque", *out["average_torque"])[0, 0])
+    (True, True)
+    """
+    C = len(CHECKS)
+    value, limit, applicable = np.empty((C, V)), np.empty((C, V)), np.empty((C, V), dtype=bool)
+    for i, c in enumerate(CHECKS):  # each part is (1, 1) or (1, V)
+        v, lim, a = results[c.name]
+        value[i], limit[i], applicable[i] = v[0], lim[0], a[0]
+    m = np.where(UPPER, relative_margin(value, limit, True), relative_margin(value, limit, False))
+    m[~applicable] = np.nan
+    return value, limit, applicable, m
 
 
 def holds(m: np.ndarray, applicable) -> np.ndarray:
