@@ -97,7 +97,8 @@ def select(duty: "Axis | DutyCycle", options: SelectionOptions | None = None, *,
         raise InvalidInputError(f"duty must be an Axis or a DutyCycle, got {type(duty).__name__}")
     choice("rank_by", rank_by, RANKINGS)
     if isinstance(duty, DutyCycle) and motors is None and _OPTION_NAMES.issuperset(overrides):
-        opts = SelectionOptions.build(options, **overrides)  # the phases alone: the axis would add nothing
+        # the phases alone: the axis would add nothing
+        opts = _default_options() if options is None and not overrides else SelectionOptions.build(options, **overrides)
         if opts.min_natural_frequency is not None and opts.load_inertia is None:
             raise InvalidInputError("min_natural_frequency needs load_inertia [kg·m²]: the natural frequency is √(K1/J)/(2π)")
     else:
@@ -201,17 +202,25 @@ def operating_point(code: str, duty: DutyCycle, ambient_temperature: float, *, s
 
 
 @functools.cache
+def _default_options() -> SelectionOptions:
+    """``SelectionOptions()``, validated once (it is frozen)."""
+    return SelectionOptions()
+
+
+@functools.cache
 def _layout() -> dict:
     """The ranked table's fixed layout, from :data:`CHECKS` alone (built once): the column names,
-    where the float columns and the ``_ok`` columns go, the units."""
+    each block's placement (the float columns, the int columns, ``passes``, the three ``str``
+    columns, one per ``_ok`` column) and the units."""
     names = ["code", "size", "ratio", "model", "passes", "failed_checks", "governing_check", "min_margin"]
     for c in CHECKS:
         names += [f"{c.name}_{part}" for part in ("value", "limit", "margin", "ok")]
     at = {name: i for i, name in enumerate(names)}
     floats = ["min_margin"] + [f"{c.name}_{part}" for c in CHECKS for part in ("value", "limit", "margin")]
-    return {"columns": pd.Index(names), "names": names, "at": at,
-            "floats": np.array([at[k] for k in floats]), "ints": np.array([at["size"], at["ratio"], at["failed_checks"]]),
-            "oks": [at[f"{c.name}_ok"] for c in CHECKS],
+    blocks = [floats, ["size", "ratio", "failed_checks"], ["passes"], ["code"], ["model"], ["governing_check"]]
+    blocks += [[f"{c.name}_ok"] for c in CHECKS]
+    return {"columns": pd.Index(names), "names": names,
+            "placements": [np.array([at[k] for k in block]) for block in blocks],
             "units": {f"{c.name}_{part}": c.unit for c in CHECKS for part in ("value", "limit")}}
 
 
@@ -247,14 +256,16 @@ def _frame(models, values, limits, margins, applicable, passes, fails, governing
     numbers = np.empty((1 + 3 * C, V))  # the float block: min_margin, then value, limit, margin of each check
     numbers[0] = min_margin
     numbers[1::3], numbers[2::3], numbers[3::3] = values, limits, margins
-    numbers = numbers[:, order]
-    whole = np.vstack([ints[:, order], fails[order]])
-    ok, unknown = (margins >= 0)[:, order], ~applicable[:, order]
-    oks = [pd.arrays.BooleanArray(ok[i], unknown[i]) for i in range(C)]
-    strings = (codes.take(order), model.take(order), _CHECK_NAMES.take(governing[order]))
-    blocks = [(numbers, lay["floats"]), (whole, lay["ints"]), (passes[order].reshape(1, V), np.array([lay["at"]["passes"]]))]
-    blocks += [(a, np.array([lay["at"][k]])) for a, k in zip(strings, ("code", "model", "governing_check"))]
-    blocks += [(a, np.array([i])) for a, i in zip(oks, lay["oks"])]
+    whole = np.empty((3, V), dtype=ints.dtype)
+    whole[:2], whole[2] = ints, fails
+    flags = np.empty((2 * C, V), dtype=bool)  # each _ok column's values and mask (not applicable)
+    np.greater_equal(margins, 0, out=flags[:C])
+    np.logical_not(applicable, out=flags[C:])
+    numbers, whole, flags = numbers.take(order, axis=1), whole.take(order, axis=1), flags.take(order, axis=1)
+    arrays = [numbers, whole, passes.take(order).reshape(1, V), codes.take(order), model.take(order),
+              _CHECK_NAMES.take(governing.take(order))]
+    arrays += [pd.arrays.BooleanArray(flags[i], flags[C + i]) for i in range(C)]
+    blocks = list(zip(arrays, lay["placements"]))
 
     def data() -> dict:
         cols = {}

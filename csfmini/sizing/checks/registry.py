@@ -24,7 +24,7 @@ from ...catalog.curves import curve_data
 from ...errors import DutyCycleError
 from ...formulas.bearing import (dynamic_equivalent_kernel, moment_load_kernel, oscillating_life_kernel, power_mean_load, rotating_life_kernel,
                                  static_equivalent_kernel, static_safety_kernel, warn_fretting)
-from ...formulas.kinematics import axial_force_kernel, axial_force_terms, SIZE_TO_PITCH_DIAMETER
+from ...formulas.kinematics import axial_force_kernel, SIZE_TO_PITCH_DIAMETER
 from ...formulas.life import average_speed_kernel, cube_mean_torque
 from ...formulas.life import momentary_count_kernel
 from ...formulas.life import wave_generator_life_kernel
@@ -256,7 +256,7 @@ class Quantities:
         if b.acceleration is not None:
             return b.acceleration
         live = b.duration > 0
-        first = np.take_along_axis(b.speed, live.argmax(axis=1)[:, None], axis=1)
+        first = b.speed[np.arange(len(b.speed)), live.argmax(axis=1)][:, None]  # each duty's first lasting phase
         steady = np.all((b.speed == first) | ~live, axis=1)
         return np.zeros_like(b.speed) if steady.all() else None
 
@@ -444,8 +444,9 @@ def _inertia_ratio_check(q):
 def _motor_axial_load(q):
     """The wave generator's axial force (catalog p. 22) at the largest torque, on a 2XH's motor bearing."""
     o = q.options
-    is_2xh = q.flag(True) & (np.char.startswith(q.spec["model"].astype(str), "2XH").reshape(1, q.V))
-    angle, coefficient = axial_force_terms(q.ratio)
+    is_2xh = q.flag(True) & np.array([[str(m).startswith("2XH") for m in q.spec["model"]]])
+    # θ and the coefficient of each variant's ratio, as the catalog's table gives them (axial_force_terms)
+    angle, coefficient = q.per_variant("axial_force_angle"), q.per_variant("axial_force_coefficient")
     force = axial_force_kernel(q.largest_torque, q.per_variant("size") * SIZE_TO_PITCH_DIAMETER, angle, coefficient)
     applicable = is_2xh & (o.max_motor_axial_load is not None)
     return np.where(is_2xh, force, np.nan), q.scalar(o.max_motor_axial_load), applicable
