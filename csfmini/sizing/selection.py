@@ -29,7 +29,7 @@ from .axis import Axis
 from .duty import DutyCycle
 from ..catalog.variants import variant_arrays
 from ..formulas import efficiency as _efficiency
-from ..errors import InvalidInputError, OutOfRangeError
+from ..errors import CurveDataError, InvalidInputError, OutOfRangeError
 from .motor import Motor, drive_inertia_ratio_kernel, motor_torque_parts
 from .options import REFERENCE_TEMPERATURE, SelectionOptions
 
@@ -148,7 +148,8 @@ def operating_point(code: str, duty: DutyCycle, ambient_temperature: float, *, s
     From the efficiency and no-load running torque curves (an estimate by default): the lowest
     efficiency of the driving phases with its uncertainty, the peak motor torque, the no-load
     torque at the highest input speed and the average power loss over the cycle. Where a phase
-    lies outside the curves the numbers are NaN and ``efficiency_note`` says why.
+    lies outside the curves the numbers are NaN and ``efficiency_note`` says why; curve data that
+    cannot be read (a missing or broken data folder) raises :class:`~csfmini.errors.CurveDataError`.
 
     Parameters
     ----------
@@ -189,7 +190,9 @@ def operating_point(code: str, duty: DutyCycle, ambient_temperature: float, *, s
         motor = _efficiency.input_torque(size, ratio, T, n_in, temperature)
         loss = _efficiency.power_loss(size, ratio, T, n_in, temperature)
         idle = _efficiency.no_load_running_torque(size, ratio, n_in.max(), temperature).value
-    except OutOfRangeError as exc:
+    except CurveDataError:  # a broken curve folder is an error, never a NaN
+        raise
+    except OutOfRangeError as exc:  # the phase lies outside the curves: NaN, and the note says why
         nan = float("nan")
         return {"efficiency_min": nan, "efficiency_uncertainty": nan, "motor_torque_peak": nan,
                 "no_load_torque_at_max_speed": nan, "power_loss_average": nan,

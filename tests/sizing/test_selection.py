@@ -225,3 +225,32 @@ def test_oscillating_duty_uses_equation_16():
     Pc = csfmini.dynamic_equivalent_load(100.0, 0.0, 0.02, 0.0, ob.offset, ob.pitch_diameter)
     expected = csfmini.oscillating_bearing_life(ob.dynamic_rating, Pc, 10.0, 45.0, load_factor=1.2)
     assert row["bearing_life_value"] == pytest.approx(expected, rel=1e-12)
+
+
+def test_a_missing_curve_folder_is_an_error_not_nan_efficiencies(monkeypatch, capsys):
+    """CurveDataError subclasses OutOfRangeError, which operating_point turns into NaN for a phase
+    outside the curves; a curve folder that does not exist must raise instead, in operating_point,
+    in select and on the command line (exit 2, not 0 with empty efficiency columns)."""
+    from pathlib import Path
+    from csfmini.cli import main
+    from csfmini.errors import CurveDataError
+    from csfmini.sizing.selection import operating_point
+    d = DutyCycle([2.0, 0.0], [10.0, 0.0], [1.0, 1.0])  # inside the curves: 1000 r/min input on CSF-8-100
+    monkeypatch.setenv("CSFMINI_DATA", "/no/such/dir")
+    with pytest.raises(CurveDataError, match="CSFMINI_DATA '/no/such/dir' does not exist"):
+        operating_point("CSF-8-100-2XH-F", d, 20.0)
+    with pytest.raises(CurveDataError, match="does not exist"):
+        csfmini.select(d, ambient_temperature=20.0)
+    example = Path(__file__).resolve().parents[2] / "examples" / "pick_and_place.toml"
+    assert main(["select", str(example), "--temperature", "20"]) == 2
+    assert "CSFMINI_DATA '/no/such/dir' does not exist" in capsys.readouterr().err
+
+
+def test_a_broken_curve_file_is_an_error_not_nan_efficiencies(monkeypatch, tmp_path):
+    """A curve file with a cell that is not a number names its file and line, through select()."""
+    from csfmini.errors import CurveDataError
+    header = "size,ratio,input_speed_rpm,ambient_temperature_C,efficiency_percent,uncertainty_percent\n"
+    (tmp_path / "efficiency.csv").write_text(header + "8,100,abc,20,76,5\n", encoding="utf-8")
+    monkeypatch.setenv("CSFMINI_DATA", str(tmp_path))
+    with pytest.raises(CurveDataError, match=r"efficiency\.csv, line 2"):
+        csfmini.select(DutyCycle([2.0, 0.0], [10.0, 0.0], [1.0, 1.0]), ambient_temperature=20.0)
