@@ -12,6 +12,7 @@ import numpy as np
 from ..._validate import as_array
 from ...catalog.variants import variant_arrays
 from ...errors import DutyCycleError, InvalidInputError
+from ...formulas.bearing import LIFE_EXPONENT
 from ..duty import DutyCycle
 
 __all__ = ["DutyBatch", "variant_subset", "single_variant"]
@@ -222,6 +223,17 @@ class DutyBatch:
         has = np.full(D, radial_load is not None or axial_load is not None)
         Fr = np.zeros((D, P)) if radial_load is None else _fit("radial_load", as_array("radial_load", radial_load, "N", "nonnegative"), (D, P))
         Fa = np.zeros((D, P)) if axial_load is None else _fit("axial_load", as_array("axial_load", axial_load, "N", "nonnegative"), (D, P))
+        for load, arm, F, given in (("radial_load", "radial_arm", Fr, radial_load), ("axial_load", "axial_arm", Fa, axial_load)):
+            if given is None:
+                continue
+            with np.errstate(over="ignore", invalid="ignore"):  # DutyCycle's checks of the loads, per duty
+                _refuse_overflow(load, "Σ|n|·t·F^(10/3) of equations 10-11", "N", np.abs(n) * t * F ** LIFE_EXPONENT)
+                peak = F.max(axis=1)
+                moment = peak * arms[arm]
+            if not np.isfinite(moment).all():
+                d = int(np.argmin(np.isfinite(moment)))
+                raise DutyCycleError(f"duty cycle {d}: {arm}: the moment {load} × {arm} of equation 17 is not finite "
+                                     f"({peak[d]:g} N × {arms[arm][d]:g} m); the values are too large for double precision")
         mom = np.full((D, 6), np.nan)
         if momentary is not None:
             m = np.atleast_2d(as_array("momentary", momentary, "1"))
@@ -283,9 +295,13 @@ def _fit(name: str, arr: np.ndarray, shape: tuple) -> np.ndarray:
         raise InvalidInputError(f"{name} has shape {arr.shape}; it must be a scalar or fit the batch's shape {shape}") from None
 
 
-def _fit(name: str, arr: np.ndarray, shape: tuple) -> np.ndarray:
-    """``arr`` broadcast to ``shape``, or an error naming the argument and both shapes."""
-    try:
-        return np.broadcast_to(arr, shape)
-    except ValueError:
-        raise InvalidInputError(f"{name} has shape {arr.shape}; it must be a scalar or fit the batch's shape {shape}") from None
+def _refuse_overflow(field: str, what: str, unit: str, terms: np.ndarray) -> None:
+    """Refuse (D, P) terms whose sum over the phases is not finite, as DutyCycle does: the field,
+    the sum, the duty cycle and the phase where it overflows."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        bad = ~np.isfinite(terms.sum(axis=1))
+        if bad.any():
+            d = int(np.argmax(bad))
+            p = int(np.argmax(~np.isfinite(np.cumsum(terms[d]))))
+            raise DutyCycleError(f"duty cycle {d}: {field}: {what} is not finite (it overflows at phase {p + 1}); "
+                                 f"the values are too large for double precision [{unit}]")
