@@ -1,4 +1,6 @@
-"""Benchmarks of the selection and the formula functions; collected by run.py (`make bench`)."""
+"""Benchmarks of the batch selection and the formula functions; collected by run.py (`make bench`).
+
+select() of one duty is timed in bench_select.py."""
 
 from __future__ import annotations
 
@@ -7,7 +9,7 @@ import warnings
 import numpy as np
 
 import csfmini
-from csfmini import DutyBatch, DutyCycle
+from csfmini import DutyBatch
 
 from run import median_time
 
@@ -15,17 +17,6 @@ from run import median_time
 def benchmarks(rng: np.random.Generator) -> list[tuple[str, float, float]]:
     """(name, median seconds, target seconds) of each benchmark."""
     results = []
-    duty = DutyCycle([4.0, 1.0, -3.0, 0.5, -0.5, 0.0], [30, 60, 30, 20, 20, 0], [0.1, 0.4, 0.1, 0.2, 0.2, 0.4],
-                     momentary=(8.0, 60, 0.05, 1000), radial_load=[50, 50, 50, 30, 30, 0], radial_arm=0.02)
-    results.append(("select(): 6-phase duty x 39 variants", median_time(lambda: csfmini.select(duty), 50, 10), 2e-3))
-    # a motion's duty with the motor, the load inertia, the natural frequency and position error checks
-    move = csfmini.MotionProfile.point_to_point(1.5708, 0.4, dwell=0.4, return_move=True)
-    motion_duty = DutyCycle.from_motion(move, 0.02, friction_torque=0.1)
-    motor = csfmini.Motor(0.0955, 0.286, 5000, 1e-6)
-    full = dict(motor=motor, load_inertia=0.02, min_natural_frequency=30.0, max_position_error=1e-3)
-    results.append(("select(..., motor=, load_inertia=, ...): a motion's duty x 39 variants",
-                    median_time(lambda: csfmini.select(motion_duty, **full), 50, 10), 2e-3))
-
     D, P = 100_000, 6
     T = rng.uniform(-10, 10, (D, P))
     n = rng.uniform(-60, 60, (D, P))
