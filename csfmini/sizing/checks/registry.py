@@ -90,6 +90,20 @@ class Check:
     skip: Callable | None = None
 
 
+#: id(variant table) -> (the table, its derived rows): the table is kept, so its id stays its own
+_CATALOG_ROWS: dict[int, tuple[dict, dict]] = {}
+
+
+def _catalog_rows(spec: dict) -> dict:
+    """The cache of rows derived from one variant table (:meth:`Quantities.catalog`), at most 16 tables."""
+    entry = _CATALOG_ROWS.get(id(spec))
+    if entry is None or entry[0] is not spec:
+        if len(_CATALOG_ROWS) >= 16:  # single_variant() makes a table per call: keep a few
+            _CATALOG_ROWS.clear()
+        entry = _CATALOG_ROWS[id(spec)] = (spec, {})
+    return entry[1]
+
+
 class Quantities:
     """What the checks read, computed once per evaluation and only when a check asks for it.
 
@@ -105,17 +119,31 @@ class Quantities:
 
     def __init__(self, batch: DutyBatch, spec: dict[str, np.ndarray], options: SelectionOptions):
         self.options = options
-        self.batch = batch.scaled(options.service_factor)
+        # the options validated the factor; at 1 the batch is its own scaled copy
+        self.batch = batch if options.service_factor == 1.0 else batch.scaled(options.service_factor)
         self.spec = spec
         self.D, self.V = len(self.batch), len(spec["code"])
         self.notes: dict[str, list] = {}
+        self._rows = _catalog_rows(spec)
 
     # shapes: per duty (D, 1), per variant (1, V), a scalar (1, 1)
     def per_duty(self, x) -> np.ndarray:
         return np.asarray(x, dtype=float).reshape(self.D, 1)
 
     def per_variant(self, name: str) -> np.ndarray:
-        return np.asarray(self.spec[name], dtype=float).reshape(1, self.V)
+        """A variant column as a read-only (1, V) float row (built once per variant table)."""
+        return self.catalog(name, lambda: np.asarray(self.spec[name], dtype=float).reshape(1, self.V))
+
+    def catalog(self, key: str, make: Callable[[], np.ndarray]) -> np.ndarray:
+        """What ``make()`` derives from the variant table alone, built once per table, read-only."""
+        row = self._rows.get(key)
+        if row is None:
+            row = make()
+            if row.flags.writeable:
+                row = row.copy()
+                row.flags.writeable = False
+            self._rows[key] = row
+        return row
 
     def flag(self, x) -> np.ndarray:
         return np.asarray(x, dtype=bool).reshape(self.D, 1)
@@ -363,7 +391,8 @@ def _wave_generator_life_check(q):
 def _largest_against(column: str):
     def compute(q):
         limit = q.per_variant(column)
-        return q.largest_torque, limit, (YES if np.isfinite(limit).all() else np.isfinite(limit))
+        given = q.catalog(column + " given", lambda: YES if np.isfinite(limit).all() else np.isfinite(limit))
+        return q.largest_torque, limit, given
     return compute
 
 
@@ -444,7 +473,7 @@ def _inertia_ratio_check(q):
 def _motor_axial_load(q):
     """The wave generator's axial force (catalog p. 22) at the largest torque, on a 2XH's motor bearing."""
     o = q.options
-    is_2xh = q.flag(True) & np.array([[str(m).startswith("2XH") for m in q.spec["model"]]])
+    is_2xh = q.flag(True) & q.catalog("2XH", lambda: np.array([[str(m).startswith("2XH") for m in q.spec["model"]]]))
     # θ and the coefficient of each variant's ratio, as the catalog's table gives them (axial_force_terms)
     angle, coefficient = q.per_variant("axial_force_angle"), q.per_variant("axial_force_coefficient")
     force = axial_force_kernel(q.largest_torque, q.per_variant("size") * SIZE_TO_PITCH_DIAMETER, angle, coefficient)
