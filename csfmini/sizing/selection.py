@@ -98,7 +98,7 @@ def select(duty: "Axis | DutyCycle", options: SelectionOptions | None = None, *,
     choice("rank_by", rank_by, RANKINGS)
     if isinstance(duty, DutyCycle) and motors is None and _OPTION_NAMES.issuperset(overrides):
         # the phases alone: the axis would add nothing
-        opts = _default_options() if options is None and not overrides else SelectionOptions.build(options, **overrides)
+        opts = _options(overrides) if options is None else SelectionOptions.build(options, **overrides)
         if opts.min_natural_frequency is not None and opts.load_inertia is None:
             raise InvalidInputError("min_natural_frequency needs load_inertia [kg·m²]: the natural frequency is √(K1/J)/(2π)")
     else:
@@ -204,10 +204,38 @@ def operating_point(code: str, duty: DutyCycle, ambient_temperature: float, *, s
             "efficiency_source": eff.source, "efficiency_note": ""}
 
 
-@functools.cache
-def _default_options() -> SelectionOptions:
-    """``SelectionOptions()``, validated once (it is frozen)."""
-    return SelectionOptions()
+_PLAIN = (float, int, str, bool, type(None))
+#: SelectionOptions already built (and validated) from keywords of plain values; they are frozen
+_OPTIONS: dict[tuple, SelectionOptions] = {}
+
+
+def _options(overrides: dict) -> SelectionOptions:
+    """``SelectionOptions(**overrides)``, validated once per set of plain keyword values.
+
+    Only exact built-in numbers, strings, None and tuples of strings make the key (by type and
+    repr, so ``True`` is not ``1`` and ``-0.0`` is not ``0.0``), and a :class:`Motor` by identity
+    (the options keep it, so its id stays its own); anything else is validated every time.
+    """
+    key = []
+    for name in sorted(overrides):
+        value = overrides[name]
+        kind = type(value)
+        if kind in _PLAIN or (kind is tuple and all(type(x) is str for x in value)):
+            key.append((name, kind, repr(value)))
+        elif kind is Motor:
+            key.append((name, kind, id(value)))
+        else:
+            return SelectionOptions.build(None, **overrides)
+    key = tuple(key)
+    opts = _OPTIONS.get(key)
+    if opts is None:
+        opts = SelectionOptions.build(None, **overrides)  # a refusal raises and is not kept
+        if "motor" in overrides and opts.motor is not overrides["motor"]:
+            return opts
+        if len(_OPTIONS) >= 64:
+            _OPTIONS.clear()
+        _OPTIONS[key] = opts
+    return opts
 
 
 @functools.cache

@@ -254,3 +254,37 @@ def test_a_broken_curve_file_is_an_error_not_nan_efficiencies(monkeypatch, tmp_p
     monkeypatch.setenv("CSFMINI_DATA", str(tmp_path))
     with pytest.raises(CurveDataError, match=r"efficiency\.csv, line 2"):
         csfmini.select(DutyCycle([2.0, 0.0], [10.0, 0.0], [1.0, 1.0]), ambient_temperature=20.0)
+
+
+def test_options_built_once_per_keywords_still_refuse_and_keep_the_motor():
+    """select() keeps the options it built from plain keywords; a value equal to a kept one but of
+    another type (True == 1, 1 == 1.0 ...) is still validated, a refusal is never kept, and each
+    call's options hold that call's own Motor (two equal motors are two objects)."""
+    d = pick_and_place()
+    assert csfmini.select(d, high_accuracy=True).attrs["options"].high_accuracy is True
+    for _ in range(2):  # 1 == True, but it is not a boolean
+        with pytest.raises(InvalidInputError, match="high_accuracy must be True or False, got 1"):
+            csfmini.select(d, high_accuracy=1)
+    assert csfmini.select(d, required_life=1).attrs["options"].required_life == 1.0
+    with pytest.raises(InvalidInputError, match="required_life must be a number"):
+        csfmini.select(d, required_life=True)
+    a, b = (csfmini.Motor(0.0955, 0.286, 5000, 1e-6) for _ in range(2))
+    assert a == b and a is not b
+    assert csfmini.select(d, motor=a).attrs["options"].motor is a
+    assert csfmini.select(d, motor=b).attrs["options"].motor is b
+    assert csfmini.select(d, max_windup=2e-3).attrs["options"] == csfmini.SelectionOptions(max_windup=2e-3)
+
+
+def test_checks_of_one_variant_and_of_all_agree_with_their_rows_cached():
+    """The rows derived from a variant table are kept per table: checking one variant (its own
+    one-row table) between two selections gives the selection's numbers for that variant."""
+    d = pick_and_place(radial_load=50.0, radial_arm=0.02)
+    first = csfmini.select(d, max_motor_axial_load=5.0).set_index("code")
+    for code in ("CSF-8-100-2XH-F", "CSF-8-100-1U", "CSF-11-50-2XH-J"):
+        table = csfmini.gear(code).check(d, max_motor_axial_load=5.0).table
+        for name in ("flange_bolts", "motor_axial_load", "peak_torque"):
+            assert np.isclose(table.loc[name, "margin"], first.loc[code, f"{name}_margin"], equal_nan=True)
+    again = csfmini.select(d, max_motor_axial_load=5.0).set_index("code")
+    pd.testing.assert_frame_equal(first, again)
+    assert np.isnan(first.loc["CSF-8-100-1U", "motor_axial_load_value"])  # not a 2XH
+    assert np.isnan(first.loc["CSF-8-100-1U", "flange_bolts_limit"])  # not a 2XH-F
