@@ -567,7 +567,6 @@ def select_with_motors(axis, motors, options: SelectionOptions | None = None, **
 
 def _governing(results: dict, V: int) -> np.ndarray:
     """Index into CHECKS of each variant's governing check (the smallest applicable margin)."""
-    margins = np.vstack([np.broadcast_to(margin(c.name, *results[c.name]), (1, V)) for c in CHECKS])
-    applicable = np.vstack([np.broadcast_to(results[c.name][2], (1, V)) for c in CHECKS])
+    _, _, applicable, margins = one_duty_arrays(results, V)
     filled = np.where(applicable, np.where(np.isnan(margins), -np.inf, margins), np.inf)
     return filled.argmin(axis=0)

@@ -43,8 +43,9 @@ def variant_subset(models: tuple[str, ...] | None = None) -> dict[str, np.ndarra
     return out
 
 
+@functools.lru_cache(maxsize=64)
 def single_variant(code: str) -> dict[str, np.ndarray]:
-    """The variant columns of one full ordering code (one row of :func:`variant_subset`).
+    """The read-only variant columns of one full ordering code (one row of :func:`variant_subset`).
 
     Parameters
     ----------
@@ -58,7 +59,10 @@ def single_variant(code: str) -> dict[str, np.ndarray]:
     """
     spec = variant_arrays()
     hit = np.flatnonzero(spec["code"] == code)
-    return {k: v[hit] for k, v in spec.items()}
+    out = {k: v[hit] for k, v in spec.items()}
+    for arr in out.values():
+        arr.setflags(write=False)
+    return out
 
 
 # -- duty cycles as arrays ------------------------------------------------------------------------

@@ -98,7 +98,7 @@ def _catalog_rows(spec: dict) -> dict:
     """The cache of rows derived from one variant table (:meth:`Quantities.catalog`), at most 16 tables."""
     entry = _CATALOG_ROWS.get(id(spec))
     if entry is None or entry[0] is not spec:
-        if len(_CATALOG_ROWS) >= 16:  # single_variant() makes a table per call: keep a few
+        if len(_CATALOG_ROWS) >= 16:  # variant_subset() and single_variant() keep theirs: a few suffice
             _CATALOG_ROWS.clear()
         entry = _CATALOG_ROWS[id(spec)] = (spec, {})
     return entry[1]
@@ -727,9 +727,8 @@ def one_duty_arrays(results: dict, V: int) -> tuple[np.ndarray, np.ndarray, np.n
     """
     C = len(CHECKS)
     value, limit, applicable = np.empty((C, V)), np.empty((C, V)), np.empty((C, V), dtype=bool)
-    for i, c in enumerate(CHECKS):  # each part is (1, 1) or (1, V)
-        v, lim, a = results[c.name]
-        value[i], limit[i], applicable[i] = v[0], lim[0], a[0]
+    for i, c in enumerate(CHECKS):  # each part is (1, 1) or (1, V), broadcast into its row
+        value[i], limit[i], applicable[i] = results[c.name]
     m = np.where(UPPER, relative_margin(value, limit, True), relative_margin(value, limit, False))
     m[~applicable] = np.nan
     return value, limit, applicable, m

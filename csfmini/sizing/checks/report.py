@@ -13,7 +13,7 @@ from ...errors import InvalidInputError, ModelRequiredError
 from ..duty import DutyCycle
 from ..options import SelectionOptions
 from .batch import DutyBatch, single_variant
-from .registry import CHECKS, Check, evaluate, holds, margin
+from .registry import CHECKS, Check, evaluate, holds, one_duty_arrays
 
 __all__ = ["CheckReport", "check", "explain"]
 
@@ -138,9 +138,9 @@ def check(gear, duty: DutyCycle, options: SelectionOptions | None = None, **over
     results = evaluate(DutyBatch.from_duties([duty]), single_variant(gear.code), opts)
     rows, explanations = [], []
     not_checked, lacking = results.get("_not_checked", {}), results["_lacking"]
-    for c in CHECKS:
-        value, limit, applicable = (float(np.broadcast_to(x, (1, 1))[0, 0]) for x in results[c.name])
-        m = float(np.broadcast_to(margin(c.name, *results[c.name]), (1, 1))[0, 0])
+    values, limits, applies, margins = one_duty_arrays(results, 1)  # (checks, 1)
+    for i, c in enumerate(CHECKS):
+        value, limit, applicable, m = float(values[i, 0]), float(limits[i, 0]), bool(applies[i, 0]), float(margins[i, 0])
         ok = bool(holds(np.asarray(m), True)) if applicable else pd.NA
         if ok is not pd.NA:
             status = "holds" if ok else "fails"
