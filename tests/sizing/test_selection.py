@@ -288,3 +288,21 @@ def test_checks_of_one_variant_and_of_all_agree_with_their_rows_cached():
     pd.testing.assert_frame_equal(first, again)
     assert np.isnan(first.loc["CSF-8-100-1U", "motor_axial_load_value"])  # not a 2XH
     assert np.isnan(first.loc["CSF-8-100-1U", "flange_bolts_limit"])  # not a 2XH-F
+
+
+def test_kept_layouts_options_and_rows_give_the_same_tables_across_threads():
+    """The caches (table layout, options, variant rows) are filled and cleared by several threads
+    at once: every thread's table equals the one computed alone (more than 16 one-variant tables
+    and option sets, so the caches clear while others read)."""
+    from concurrent.futures import ThreadPoolExecutor
+    d = pick_and_place(radial_load=50.0, radial_arm=0.02)
+    jobs = [dict(models=(m,), max_windup=w) for m in ("1U", "2XH-F", "2XH-J") for w in (1e-3, 2e-3, 3e-3)]
+    jobs += [dict(required_life=float(h)) for h in range(1000, 70000, 3000)]
+    codes = [f"CSF-{s}-{r}-1U" for s in (8, 11, 14) for r in (30, 50, 100)] * 3
+    alone = [csfmini.select(d, **kw) for kw in jobs]
+    tables = [csfmini.gear(c).check(d).table for c in codes]
+    with ThreadPoolExecutor(8) as pool:
+        together = list(pool.map(lambda kw: csfmini.select(d, **kw), jobs * 3))
+        checked = list(pool.map(lambda c: csfmini.gear(c).check(d).table, codes))
+    assert all(a.equals(b) and a.attrs == b.attrs for a, b in zip(alone * 3, together))  # NaN equals NaN here
+    assert all(a.equals(b) for a, b in zip(tables, checked))
