@@ -267,10 +267,11 @@ def _frame_from_blocks(blocks: list, columns: pd.Index, length: int, data) -> pd
     """A DataFrame from its blocks: (2-D array (columns, rows) or 1-D extension array, placement).
 
     pandas' constructor re-validates and re-groups each of the ~100 columns, which alone costs
-    more than the checks; the blocks here are already clean and of their final dtypes, so
-    ``pandas.api.internals.create_dataframe_from_blocks`` (pandas >= 2.3) takes them as they
-    are (tests/sizing/test_selection.py compares the two). ``data()`` gives the columns for the
-    public constructor, used where that function is missing.
+    about as much as the checks; the blocks here are already clean and of their final dtypes, so
+    ``pandas.api.internals.create_dataframe_from_blocks`` (pandas >= 3.0, the low-level
+    constructor pyarrow's ``to_pandas`` uses) takes them as they are. ``data()`` gives the
+    columns for the public constructor, used where that function is missing (the tests compare
+    the two).
     """
     try:
         make = pd.api.internals.create_dataframe_from_blocks

@@ -145,3 +145,19 @@ def test_batch_and_single_agree_with_the_new_checks():
         for name in ("motor_axial_load", "input_shaft_load"):
             np.testing.assert_allclose(ranked.loc[code, f"{name}_value"], t.loc[name, "value"], rtol=1e-12)
             np.testing.assert_allclose(ranked.loc[code, f"{name}_limit"], t.loc[name, "limit"], rtol=1e-12)
+
+
+def test_rows_of_a_variant_table_that_can_change_are_not_kept():
+    """The checks keep the rows they derive from the read-only tables of variant_subset and
+    single_variant; a caller's own (writeable) table is read afresh, so a limit changed in place
+    between two evaluations changes the result."""
+    from csfmini import DutyCycle, SelectionOptions
+    from csfmini.sizing.checks import DutyBatch, evaluate, variant_subset
+    batch = DutyBatch.from_duties([DutyCycle([2.0], [10.0], [1.0])])
+    mine = {k: np.array(v) for k, v in variant_subset().items()}  # writeable copies
+    first = evaluate(batch, mine, SelectionOptions())["peak_torque"][1].copy()
+    mine["repeated_peak_torque"][:] = 1234.0
+    again = evaluate(batch, mine, SelectionOptions())["peak_torque"][1]
+    assert (first < 1234.0).all() and (again == 1234.0).all()
+    shipped = evaluate(batch, variant_subset(), SelectionOptions())["peak_torque"][1]
+    np.testing.assert_array_equal(shipped, first)

@@ -95,9 +95,12 @@ _CATALOG_ROWS: dict[int, tuple[dict, dict]] = {}
 
 
 def _catalog_rows(spec: dict) -> dict:
-    """The cache of rows derived from one variant table (:meth:`Quantities.catalog`), at most 16 tables."""
+    """The cache of rows derived from one variant table (:meth:`Quantities.catalog`), at most 16
+    tables; a table whose columns could still change (writeable) gets a fresh one each time."""
     entry = _CATALOG_ROWS.get(id(spec))
     if entry is None or entry[0] is not spec:
+        if any(getattr(a, "flags", None) is None or a.flags.writeable for a in spec.values()):
+            return {}
         if len(_CATALOG_ROWS) >= 16:  # variant_subset() and single_variant() keep theirs: a few suffice
             _CATALOG_ROWS.clear()
         entry = _CATALOG_ROWS[id(spec)] = (spec, {})
