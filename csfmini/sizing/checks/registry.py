@@ -242,6 +242,17 @@ class Quantities:
         """The output bearing's figures (catalog p. 12-14): Mmax, Frmax, Famax, L10 life, fs and its limit."""
         b, o = self.batch, self.options
         has_mom = self.has_momentary
+        oscillating = np.isfinite(b.oscillation[:, 0])
+        if o.static_safety is not None:
+            fs_min = self.scalar(o.static_safety)
+        else:  # list 4: impact (a momentary event) 3, oscillation 2, normal 1.5; high accuracy 3
+            limits = {(i, s): static_safety_limit(impact=i, oscillating=s, high_accuracy=o.high_accuracy)
+                      for i in (False, True) for s in (False, True)}
+            fs_min = self.per_duty([limits[(bool(i), bool(s))] for i, s in zip(has_mom, oscillating)])
+        loads = self.flag(b.has_loads)
+        if not b.has_loads.any():  # every figure would be masked out (NaN) by the checks; list 4 still applies
+            nan = self.per_duty(np.full(self.D, np.nan))
+            return dict(loads=loads, Mmax=nan, Frmax=nan, Famax=nan, life=nan, fs=nan, fs_min=fs_min)
         Frmax = np.maximum(b.radial_load.max(axis=1), np.where(has_mom, b.momentary[:, 4], 0.0))  # an impact's
         Famax = np.maximum(b.axial_load.max(axis=1), np.where(has_mom, b.momentary[:, 5], 0.0))  # loads count in P0, Mmax
         Lr, La = self.per_duty(b.radial_arm), self.per_duty(b.axial_arm)
@@ -252,7 +263,6 @@ class Quantities:
             Frav = self.per_duty(power_mean_load(b.radial_load, w, W))
             Faav = self.per_duty(power_mean_load(b.axial_load, w, W))
             Pc = dynamic_equivalent_kernel(Frav, Faav, Lr, La, offset, dp)[0]
-            oscillating = np.isfinite(b.oscillation[:, 0])
             C = self.per_variant("dynamic_rating")
             life = rotating_life_kernel(C, Pc, self.per_duty(self.average_speed), o.load_factor)
             if oscillating.any():
@@ -262,13 +272,7 @@ class Quantities:
                 life = np.where(self.per_duty(oscillating), swinging, life)
             P0 = static_equivalent_kernel(self.per_duty(Frmax), self.per_duty(Famax), Mmax, dp)
             fs = static_safety_kernel(self.per_variant("static_rating"), P0)
-        if o.static_safety is not None:
-            fs_min = self.scalar(o.static_safety)
-        else:  # list 4: impact (a momentary event) 3, oscillation 2, normal 1.5; high accuracy 3
-            limits = {(i, s): static_safety_limit(impact=i, oscillating=s, high_accuracy=o.high_accuracy)
-                      for i in (False, True) for s in (False, True)}
-            fs_min = self.per_duty([limits[(bool(i), bool(s))] for i, s in zip(has_mom, oscillating)])
-        return dict(loads=self.flag(b.has_loads), Mmax=Mmax, Frmax=self.per_duty(Frmax), Famax=self.per_duty(Famax),
+        return dict(loads=loads, Mmax=Mmax, Frmax=self.per_duty(Frmax), Famax=self.per_duty(Famax),
                     life=life, fs=fs, fs_min=fs_min)
 
     @functools.cached_property
@@ -362,6 +366,8 @@ def _momentary_torque(q):
 
 def _momentary_count_check(q):
     m = q.batch.momentary
+    if not q.has_momentary.any():  # no event: equation 8 has nothing to count (NaN, not applicable)
+        return q.per_duty(np.full(q.D, np.nan)), q.per_duty(m[:, 3]), q.flag(np.isfinite(m[:, 3]))
     with _quiet():
         allowable = momentary_count_kernel(q.per_duty(np.abs(m[:, 1])) * q.ratio, q.per_duty(m[:, 2]))
     occurrences = m[:, 3]
