@@ -8,7 +8,10 @@ check is adding one entry to :data:`CHECKS`: the selection table, the explanatio
 columns, the review's rows and the table in :mod:`csfmini.sizing.checks`' docstring follow.
 
 A check returns ``(value, limit, applicable)``, arrays that broadcast to (D, V): values that
-depend on the duty only are (D, 1), limits that depend on the variant only are (1, V).
+depend on the duty only are (D, 1), limits that depend on the variant only are (1, V). What
+derives from the (read-only) variant table alone is built once per table
+(:meth:`Quantities.catalog`); :func:`one_duty_arrays` stacks one duty's results and computes
+every margin in one pass.
 """
 
 from __future__ import annotations
