@@ -161,3 +161,14 @@ def test_rows_of_a_variant_table_that_can_change_are_not_kept():
     assert (first < 1234.0).all() and (again == 1234.0).all()
     shipped = evaluate(batch, variant_subset(), SelectionOptions())["peak_torque"][1]
     np.testing.assert_array_equal(shipped, first)
+
+
+def test_an_empty_variant_table_gives_empty_results():
+    """No variant of the models asked for: every check's figures have no columns (the 2XH mask
+    of the motor axial load check is boolean even when empty)."""
+    from csfmini.sizing.checks import DutyBatch, evaluate, variant_subset
+    from csfmini.sizing.checks.registry import one_duty_arrays
+    out = evaluate(DutyBatch.from_duties([DUTY]), variant_subset(("no such model",)), SelectionOptions())
+    value, limit, applicable, m = one_duty_arrays(out, 0)
+    assert value.shape == m.shape == (len(CHECKS), 0) and applicable.dtype == bool
+    assert out["motor_axial_load"][2].dtype == bool

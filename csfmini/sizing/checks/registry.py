@@ -485,7 +485,8 @@ def _inertia_ratio_check(q):
 def _motor_axial_load(q):
     """The wave generator's axial force (catalog p. 22) at the largest torque, on a 2XH's motor bearing."""
     o = q.options
-    is_2xh = q.flag(True) & q.catalog("2XH", lambda: np.array([[str(m).startswith("2XH") for m in q.spec["model"]]]))
+    is_2xh = q.flag(True) & q.catalog("2XH", lambda: np.array([str(m).startswith("2XH") for m in q.spec["model"]],
+                                                                 dtype=bool).reshape(1, q.V))
     # θ and the coefficient of each variant's ratio, as the catalog's table gives them (axial_force_terms)
     angle, coefficient = q.per_variant("axial_force_angle"), q.per_variant("axial_force_coefficient")
     force = axial_force_kernel(q.largest_torque, q.per_variant("size") * SIZE_TO_PITCH_DIAMETER, angle, coefficient)
