@@ -15,6 +15,7 @@ variants by the check that governs them instead.
 from __future__ import annotations
 
 import dataclasses
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -23,12 +24,12 @@ import pandas as pd
 from .._validate import as_array, choice
 from .checks import (CHECK, CHECKS, LIFE_CHECKS, NO_TEMPERATURE, Check, CheckReport, DutyBatch, Quantities, check,
                      evaluate, holds, margin, reduce, variant_subset)
-from .checks.registry import NO_ACCELERATION, PEAK_SPEED_ASSUMED
+from .checks.registry import NO_ACCELERATION, PEAK_SPEED_ASSUMED, one_duty_arrays
 from .axis import Axis
 from .duty import DutyCycle
 from ..catalog.variants import variant_arrays
 from ..formulas import efficiency as _efficiency
-from ..errors import InvalidInputError, OutOfRangeError
+from ..errors import CurveDataError, InvalidInputError, OutOfRangeError
 from .motor import Motor, drive_inertia_ratio_kernel, motor_torque_parts
 from .options import REFERENCE_TEMPERATURE, SelectionOptions
 
@@ -96,7 +97,8 @@ def select(duty: "Axis | DutyCycle", options: SelectionOptions | None = None, *,
         raise InvalidInputError(f"duty must be an Axis or a DutyCycle, got {type(duty).__name__}")
     choice("rank_by", rank_by, RANKINGS)
     if isinstance(duty, DutyCycle) and motors is None and _OPTION_NAMES.issuperset(overrides):
-        opts = SelectionOptions.build(options, **overrides)  # the phases alone: the axis would add nothing
+        # the phases alone: the axis would add nothing
+        opts = _options(overrides) if options is None else SelectionOptions.build(options, **overrides)
         if opts.min_natural_frequency is not None and opts.load_inertia is None:
             raise InvalidInputError("min_natural_frequency needs load_inertia [kg·m²]: the natural frequency is √(K1/J)/(2π)")
     else:
@@ -107,13 +109,11 @@ def select(duty: "Axis | DutyCycle", options: SelectionOptions | None = None, *,
     spec = variant_subset(opts.models)
     V = len(spec["code"])
     results = evaluate(DutyBatch.from_duties([duty]), spec, opts)
-    wide = lambda m: m if m.shape == (1, V) else np.broadcast_to(m, (1, V))
-    margins = np.vstack([wide(margin(c.name, *results[c.name])) for c in CHECKS])  # (checks, V)
-    applicable = np.vstack([np.broadcast_to(results[c.name][2], (1, V)) for c in CHECKS])
+    values, limits, applicable, margins = one_duty_arrays(results, V)  # (checks, V)
     failed = ~holds(margins, applicable)
     passes = ~failed.any(axis=0)
     filled = np.where(applicable, margins, np.inf)
-    filled = np.where(applicable & np.isnan(margins), -np.inf, filled)  # an applicable NaN margin governs
+    filled[applicable & np.isnan(margins)] = -np.inf  # an applicable NaN margin governs
     governing = filled.argmin(axis=0)
     key = filled.min(axis=0)  # the average torque check always applies: never all inf
     min_margin = np.where(key == -np.inf, np.nan, key)
@@ -121,7 +121,8 @@ def select(duty: "Axis | DutyCycle", options: SelectionOptions | None = None, *,
         order = np.lexsort((spec["model_order"], -key, spec["size"], ~passes))
     else:
         order = np.lexsort((spec["model_order"], spec["size"], -key, governing, ~passes))
-    frame = _frame(spec, results, margins, applicable, passes, failed.sum(axis=0), governing, min_margin, order)
+    frame = _frame(opts.models, values, limits, margins, applicable, passes, failed.sum(axis=0), governing, min_margin,
+                   order)
     frame.attrs["life_basis"] = {"wave_generator_life": opts.life_basis, "bearing_life": "L10"}
     frame.attrs["options"] = opts
     if "_not_checked" in results:  # checks with their data but without what they need (a temperature)
@@ -147,7 +148,8 @@ def operating_point(code: str, duty: DutyCycle, ambient_temperature: float, *, s
     From the efficiency and no-load running torque curves (an estimate by default): the lowest
     efficiency of the driving phases with its uncertainty, the peak motor torque, the no-load
     torque at the highest input speed and the average power loss over the cycle. Where a phase
-    lies outside the curves the numbers are NaN and ``efficiency_note`` says why.
+    lies outside the curves the numbers are NaN and ``efficiency_note`` says why; curve data that
+    cannot be read (a missing or broken data folder) raises :class:`~csfmini.errors.CurveDataError`.
 
     Parameters
     ----------
@@ -188,7 +190,9 @@ def operating_point(code: str, duty: DutyCycle, ambient_temperature: float, *, s
         motor = _efficiency.input_torque(size, ratio, T, n_in, temperature)
         loss = _efficiency.power_loss(size, ratio, T, n_in, temperature)
         idle = _efficiency.no_load_running_torque(size, ratio, n_in.max(), temperature).value
-    except OutOfRangeError as exc:
+    except CurveDataError:  # a broken curve folder is an error, never a NaN
+        raise
+    except OutOfRangeError as exc:  # the phase lies outside the curves: NaN, and the note says why
         nan = float("nan")
         return {"efficiency_min": nan, "efficiency_uncertainty": nan, "motor_torque_peak": nan,
                 "no_load_torque_at_max_speed": nan, "power_loss_average": nan,
@@ -200,45 +204,110 @@ def operating_point(code: str, duty: DutyCycle, ambient_temperature: float, *, s
             "efficiency_source": eff.source, "efficiency_note": ""}
 
 
-def _frame_from_columns(data: dict, length: int) -> pd.DataFrame:
-    """A DataFrame from ready-made 1-D columns of one length and final dtypes.
+_PLAIN = (float, int, str, bool, type(None))
+#: SelectionOptions already built (and validated) from keywords of plain values; they are frozen
+_OPTIONS: dict[tuple, SelectionOptions] = {}
 
-    pandas' public constructor re-validates each of the 76 columns, which alone costs more than
-    the whole selection (1.3 ms of a 2 ms budget in pandas 3.1). The columns here are already
-    clean, so the internal ``DataFrame._from_arrays`` without re-validation builds the same frame
-    in half the time (tests/test_selection.py compares the two); the public constructor serves if
-    a pandas release drops it.
+
+def _options(overrides: dict) -> SelectionOptions:
+    """``SelectionOptions(**overrides)``, validated once per set of plain keyword values.
+
+    Only exact built-in numbers, strings, None and tuples of strings make the key (by type and
+    repr, so ``True`` is not ``1`` and ``-0.0`` is not ``0.0``), and a :class:`Motor` by identity
+    (the options keep it, so its id stays its own); anything else is validated every time.
+    """
+    key = []
+    for name in sorted(overrides):
+        value = overrides[name]
+        kind = type(value)
+        if kind in _PLAIN or (kind is tuple and all(type(x) is str for x in value)):
+            key.append((name, kind, repr(value)))
+        elif kind is Motor:
+            key.append((name, kind, id(value)))
+        else:
+            return SelectionOptions.build(None, **overrides)
+    key = tuple(key)
+    opts = _OPTIONS.get(key)
+    if opts is None:
+        opts = SelectionOptions.build(None, **overrides)  # a refusal raises and is not kept
+        if "motor" in overrides and opts.motor is not overrides["motor"]:
+            return opts
+        if len(_OPTIONS) >= 64:
+            _OPTIONS.clear()
+        _OPTIONS[key] = opts
+    return opts
+
+
+@functools.cache
+def _layout() -> dict:
+    """The ranked table's fixed layout, from :data:`CHECKS` alone (built once): the column names,
+    each block's placement (the float columns, the int columns, ``passes``, the three ``str``
+    columns, one per ``_ok`` column) and the units."""
+    names = ["code", "size", "ratio", "model", "passes", "failed_checks", "governing_check", "min_margin"]
+    for c in CHECKS:
+        names += [f"{c.name}_{part}" for part in ("value", "limit", "margin", "ok")]
+    at = {name: i for i, name in enumerate(names)}
+    floats = ["min_margin"] + [f"{c.name}_{part}" for c in CHECKS for part in ("value", "limit", "margin")]
+    blocks = [floats, ["size", "ratio", "failed_checks"], ["passes"], ["code"], ["model"], ["governing_check"]]
+    blocks += [[f"{c.name}_ok"] for c in CHECKS]
+    return {"columns": pd.Index(names), "names": names,
+            "placements": [np.array([at[k] for k in block]) for block in blocks],
+            "units": {f"{c.name}_{part}": c.unit for c in CHECKS for part in ("value", "limit")}}
+
+
+@functools.cache
+def _variant_columns(models: tuple[str, ...] | None) -> tuple:
+    """The codes and models of :func:`variant_subset` as ``str`` arrays, and the size and ratio as int (built once)."""
+    spec = variant_subset(models)
+    return (pd.array(spec["code"], dtype="str"), pd.array(spec["model"], dtype="str"),
+            np.vstack([spec["size"], spec["ratio"]]).astype(int))
+
+
+def _frame_from_blocks(blocks: list, columns: pd.Index, length: int, data) -> pd.DataFrame:
+    """A DataFrame from its blocks: (2-D array (columns, rows) or 1-D extension array, placement).
+
+    pandas' constructor re-validates and re-groups each of the ~100 columns, which alone costs
+    about as much as the checks; the blocks here are already clean and of their final dtypes, so
+    ``pandas.api.internals.create_dataframe_from_blocks`` (pandas >= 3.0, the low-level
+    constructor pyarrow's ``to_pandas`` uses) takes them as they are. ``data()`` gives the
+    columns for the public constructor, used where that function is missing (the tests compare
+    the two).
     """
     try:
-        return pd.DataFrame._from_arrays(list(data.values()), columns=list(data), index=pd.RangeIndex(length),
-                                         verify_integrity=False)
-    except (AttributeError, TypeError):  # pragma: no cover - depends on the pandas version
-        return pd.DataFrame(data)
+        make = pd.api.internals.create_dataframe_from_blocks
+    except AttributeError:  # pragma: no cover - depends on the pandas version
+        return pd.DataFrame(data())
+    return make(blocks, index=pd.RangeIndex(length), columns=columns.view())
 
 
-def _frame(spec, results, margins, applicable, passes, fails, governing, min_margin, order) -> pd.DataFrame:
-    """The ranked table, columns in the documented order (check by check)."""
-    V = len(order)
-    row = lambda x: x[0] if x.shape[-1] == V else np.repeat(x[0], V)  # (1, 1) or (1, V) -> (V,)
-    columns = [min_margin]
-    for i, c in enumerate(CHECKS):
-        value, limit, _ = results[c.name]
-        columns += [row(value), row(limit), margins[i]]
-    numbers = np.column_stack(columns)[order]
-    data = {
-        "code": pd.array(spec["code"].take(order), dtype="str"), "size": spec["size"][order].astype(int),
-        "ratio": spec["ratio"][order].astype(int), "model": pd.array(spec["model"].take(order), dtype="str"),
-        "passes": passes[order], "failed_checks": fails[order].astype(int),
-        "governing_check": _CHECK_NAMES.take(governing[order]),
-    }
-    data["min_margin"] = numbers[:, 0]
-    for i, c in enumerate(CHECKS):
-        for j, part in enumerate(("value", "limit", "margin")):
-            data[f"{c.name}_{part}"] = numbers[:, 1 + 3 * i + j]
-        m, a = margins[i][order], applicable[i][order]
-        data[f"{c.name}_ok"] = pd.arrays.BooleanArray(np.asarray(m >= 0), ~a)
-    frame = _frame_from_columns(data, V)
-    frame.attrs["units"] = {f"{c.name}_{part}": c.unit for c in CHECKS for part in ("value", "limit")}
+def _frame(models, values, limits, margins, applicable, passes, fails, governing, min_margin, order) -> pd.DataFrame:
+    """The ranked table, columns in the documented order (check by check), rows in ``order``."""
+    lay = _layout()
+    codes, model, ints = _variant_columns(models)
+    C, V = len(CHECKS), len(order)
+    numbers = np.empty((1 + 3 * C, V))  # the float block: min_margin, then value, limit, margin of each check
+    numbers[0] = min_margin
+    numbers[1::3], numbers[2::3], numbers[3::3] = values, limits, margins
+    whole = np.empty((3, V), dtype=ints.dtype)
+    whole[:2], whole[2] = ints, fails
+    flags = np.empty((2 * C, V), dtype=bool)  # each _ok column's values and mask (not applicable)
+    np.greater_equal(margins, 0, out=flags[:C])
+    np.logical_not(applicable, out=flags[C:])
+    numbers, whole, flags = numbers.take(order, axis=1), whole.take(order, axis=1), flags.take(order, axis=1)
+    arrays = [numbers, whole, passes.take(order).reshape(1, V), codes.take(order), model.take(order),
+              _CHECK_NAMES.take(governing.take(order))]
+    arrays += [pd.arrays.BooleanArray(flags[i], flags[C + i]) for i in range(C)]
+    blocks = list(zip(arrays, lay["placements"]))
+
+    def data() -> dict:
+        cols = {}
+        for arr, at in blocks:
+            for j, i in enumerate(at):
+                cols[lay["names"][i]] = arr[j] if isinstance(arr, np.ndarray) else arr
+        return {k: cols[k] for k in lay["names"]}
+
+    frame = _frame_from_blocks(blocks, lay["columns"], V, data)
+    frame.attrs["units"] = dict(lay["units"])
     return frame
 
 
@@ -499,7 +568,6 @@ def select_with_motors(axis, motors, options: SelectionOptions | None = None, **
 
 def _governing(results: dict, V: int) -> np.ndarray:
     """Index into CHECKS of each variant's governing check (the smallest applicable margin)."""
-    margins = np.vstack([np.broadcast_to(margin(c.name, *results[c.name]), (1, V)) for c in CHECKS])
-    applicable = np.vstack([np.broadcast_to(results[c.name][2], (1, V)) for c in CHECKS])
+    _, _, applicable, margins = one_duty_arrays(results, V)
     filled = np.where(applicable, np.where(np.isnan(margins), -np.inf, margins), np.inf)
     return filled.argmin(axis=0)

@@ -172,23 +172,31 @@ def test_gear_check_needs_a_full_code_and_known_options():
         csfmini.gear("CSF-11-50-1U").check(pick_and_place(), life=5)
 
 
-def test_fast_frame_constructor_builds_what_the_public_one_builds():
-    from csfmini.sizing import selection
-    captured = {}
-    real = selection._frame_from_columns
+def test_fast_frame_constructor_builds_what_the_public_one_builds(monkeypatch):
+    """The table built from its blocks equals the public constructor's from the same columns (the
+    fallback where pandas lacks create_dataframe_from_blocks), dtypes, column index and all."""
+    d = pick_and_place(radial_load=50.0, radial_arm=0.02)
+    for options in ({}, {"rank_by": "governing", "models": ("2XH-J",), "max_windup": 2e-3}):
+        fast = csfmini.select(d, **options)
+        with monkeypatch.context() as m:
+            m.delattr(pd.api.internals, "create_dataframe_from_blocks")
+            public = csfmini.select(d, **options)
+        pd.testing.assert_frame_equal(fast, public, check_flags=False, check_exact=True)
+        assert list(fast.dtypes) == list(public.dtypes) and fast.attrs.keys() == public.attrs.keys()
+        assert str(fast["code"].dtype) == "str" and fast["passes"].dtype == bool
+        assert str(fast["peak_torque_ok"].dtype) == "boolean" and fast["size"].dtype == np.int64
 
-    def spy(data, length):
-        captured["data"] = dict(data)
-        return real(data, length)
 
-    selection._frame_from_columns = spy
-    try:
-        fast = csfmini.select(pick_and_place())
-    finally:
-        selection._frame_from_columns = real
-    public = pd.DataFrame(captured["data"])
-    pd.testing.assert_frame_equal(fast, public, check_flags=False)
-    assert str(fast["code"].dtype) == "str" and fast["passes"].dtype == bool
+def test_tables_do_not_share_their_columns_or_attrs():
+    """The layout is built once, but each table owns its column index, its units and its data."""
+    d = pick_and_place()
+    first = csfmini.select(d)
+    first.columns.name = "renamed"
+    first.attrs["units"]["peak_torque_value"] = "kN·m"
+    first.loc[0, "peak_torque_value"] = -1.0
+    second = csfmini.select(d)
+    assert second.columns.name is None and second.attrs["units"]["peak_torque_value"] == "N·m"
+    assert second.loc[0, "peak_torque_value"] > 0
 
 
 def test_select_reports_efficiency_at_an_ambient_temperature():
@@ -217,3 +225,84 @@ def test_oscillating_duty_uses_equation_16():
     Pc = csfmini.dynamic_equivalent_load(100.0, 0.0, 0.02, 0.0, ob.offset, ob.pitch_diameter)
     expected = csfmini.oscillating_bearing_life(ob.dynamic_rating, Pc, 10.0, 45.0, load_factor=1.2)
     assert row["bearing_life_value"] == pytest.approx(expected, rel=1e-12)
+
+
+def test_a_missing_curve_folder_is_an_error_not_nan_efficiencies(monkeypatch, capsys):
+    """CurveDataError subclasses OutOfRangeError, which operating_point turns into NaN for a phase
+    outside the curves; a curve folder that does not exist must raise instead, in operating_point,
+    in select and on the command line (exit 2, not 0 with empty efficiency columns)."""
+    from pathlib import Path
+    from csfmini.cli import main
+    from csfmini.errors import CurveDataError
+    from csfmini.sizing.selection import operating_point
+    d = DutyCycle([2.0, 0.0], [10.0, 0.0], [1.0, 1.0])  # inside the curves: 1000 r/min input on CSF-8-100
+    monkeypatch.setenv("CSFMINI_DATA", "/no/such/dir")
+    with pytest.raises(CurveDataError, match="CSFMINI_DATA '/no/such/dir' does not exist"):
+        operating_point("CSF-8-100-2XH-F", d, 20.0)
+    with pytest.raises(CurveDataError, match="does not exist"):
+        csfmini.select(d, ambient_temperature=20.0)
+    example = Path(__file__).resolve().parents[2] / "examples" / "pick_and_place.toml"
+    assert main(["select", str(example), "--temperature", "20"]) == 2
+    assert "CSFMINI_DATA '/no/such/dir' does not exist" in capsys.readouterr().err
+
+
+def test_a_broken_curve_file_is_an_error_not_nan_efficiencies(monkeypatch, tmp_path):
+    """A curve file with a cell that is not a number names its file and line, through select()."""
+    from csfmini.errors import CurveDataError
+    header = "size,ratio,input_speed_rpm,ambient_temperature_C,efficiency_percent,uncertainty_percent\n"
+    (tmp_path / "efficiency.csv").write_text(header + "8,100,abc,20,76,5\n", encoding="utf-8")
+    monkeypatch.setenv("CSFMINI_DATA", str(tmp_path))
+    with pytest.raises(CurveDataError, match=r"efficiency\.csv, line 2"):
+        csfmini.select(DutyCycle([2.0, 0.0], [10.0, 0.0], [1.0, 1.0]), ambient_temperature=20.0)
+
+
+def test_options_built_once_per_keywords_still_refuse_and_keep_the_motor():
+    """select() keeps the options it built from plain keywords; a value equal to a kept one but of
+    another type (True == 1, 1 == 1.0 ...) is still validated, a refusal is never kept, and each
+    call's options hold that call's own Motor (two equal motors are two objects)."""
+    d = pick_and_place()
+    assert csfmini.select(d, high_accuracy=True).attrs["options"].high_accuracy is True
+    for _ in range(2):  # 1 == True, but it is not a boolean
+        with pytest.raises(InvalidInputError, match="high_accuracy must be True or False, got 1"):
+            csfmini.select(d, high_accuracy=1)
+    assert csfmini.select(d, required_life=1).attrs["options"].required_life == 1.0
+    with pytest.raises(InvalidInputError, match="required_life must be a number"):
+        csfmini.select(d, required_life=True)
+    a, b = (csfmini.Motor(0.0955, 0.286, 5000, 1e-6) for _ in range(2))
+    assert a == b and a is not b
+    assert csfmini.select(d, motor=a).attrs["options"].motor is a
+    assert csfmini.select(d, motor=b).attrs["options"].motor is b
+    assert csfmini.select(d, max_windup=2e-3).attrs["options"] == csfmini.SelectionOptions(max_windup=2e-3)
+
+
+def test_checks_of_one_variant_and_of_all_agree_with_their_rows_cached():
+    """The rows derived from a variant table are kept per table: checking one variant (its own
+    one-row table) between two selections gives the selection's numbers for that variant."""
+    d = pick_and_place(radial_load=50.0, radial_arm=0.02)
+    first = csfmini.select(d, max_motor_axial_load=5.0).set_index("code")
+    for code in ("CSF-8-100-2XH-F", "CSF-8-100-1U", "CSF-11-50-2XH-J"):
+        table = csfmini.gear(code).check(d, max_motor_axial_load=5.0).table
+        for name in ("flange_bolts", "motor_axial_load", "peak_torque"):
+            assert np.isclose(table.loc[name, "margin"], first.loc[code, f"{name}_margin"], equal_nan=True)
+    again = csfmini.select(d, max_motor_axial_load=5.0).set_index("code")
+    pd.testing.assert_frame_equal(first, again)
+    assert np.isnan(first.loc["CSF-8-100-1U", "motor_axial_load_value"])  # not a 2XH
+    assert np.isnan(first.loc["CSF-8-100-1U", "flange_bolts_limit"])  # not a 2XH-F
+
+
+def test_kept_layouts_options_and_rows_give_the_same_tables_across_threads():
+    """The caches (table layout, options, variant rows) are filled and cleared by several threads
+    at once: every thread's table equals the one computed alone (more than 16 one-variant tables
+    and option sets, so the caches clear while others read)."""
+    from concurrent.futures import ThreadPoolExecutor
+    d = pick_and_place(radial_load=50.0, radial_arm=0.02)
+    jobs = [dict(models=(m,), max_windup=w) for m in ("1U", "2XH-F", "2XH-J") for w in (1e-3, 2e-3, 3e-3)]
+    jobs += [dict(required_life=float(h)) for h in range(1000, 70000, 3000)]
+    codes = [f"CSF-{s}-{r}-1U" for s in (8, 11, 14) for r in (30, 50, 100)] * 3
+    alone = [csfmini.select(d, **kw) for kw in jobs]
+    tables = [csfmini.gear(c).check(d).table for c in codes]
+    with ThreadPoolExecutor(8) as pool:
+        together = list(pool.map(lambda kw: csfmini.select(d, **kw), jobs * 3))
+        checked = list(pool.map(lambda c: csfmini.gear(c).check(d).table, codes))
+    assert all(a.equals(b) and a.attrs == b.attrs for a, b in zip(alone * 3, together))  # NaN equals NaN here
+    assert all(a.equals(b) for a, b in zip(tables, checked))

@@ -8,7 +8,10 @@ check is adding one entry to :data:`CHECKS`: the selection table, the explanatio
 columns, the review's rows and the table in :mod:`csfmini.sizing.checks`' docstring follow.
 
 A check returns ``(value, limit, applicable)``, arrays that broadcast to (D, V): values that
-depend on the duty only are (D, 1), limits that depend on the variant only are (1, V).
+depend on the duty only are (D, 1), limits that depend on the variant only are (1, V). What
+derives from the (read-only) variant table alone is built once per table
+(:meth:`Quantities.catalog`); :func:`one_duty_arrays` stacks one duty's results and computes
+every margin in one pass.
 """
 
 from __future__ import annotations
@@ -24,7 +27,7 @@ from ...catalog.curves import curve_data
 from ...errors import DutyCycleError
 from ...formulas.bearing import (dynamic_equivalent_kernel, moment_load_kernel, oscillating_life_kernel, power_mean_load, rotating_life_kernel,
                                  static_equivalent_kernel, static_safety_kernel, warn_fretting)
-from ...formulas.kinematics import axial_force_kernel, axial_force_terms, SIZE_TO_PITCH_DIAMETER
+from ...formulas.kinematics import axial_force_kernel, SIZE_TO_PITCH_DIAMETER
 from ...formulas.life import average_speed_kernel, cube_mean_torque
 from ...formulas.life import momentary_count_kernel
 from ...formulas.life import wave_generator_life_kernel
@@ -37,7 +40,7 @@ from ..options import REFERENCE_TEMPERATURE, SelectionOptions, static_safety_lim
 from .batch import DutyBatch
 
 __all__ = ["Check", "CHECKS", "CHECK", "LIFE_CHECKS", "Quantities", "evaluate", "margin", "holds", "reduce",
-           "check_table", "NO_TEMPERATURE", "NO_ACCELERATION", "PEAK_SPEED_ASSUMED"]
+           "one_duty_arrays", "check_table", "NO_TEMPERATURE", "NO_ACCELERATION", "PEAK_SPEED_ASSUMED"]
 
 _quiet = functools.partial(np.errstate, divide="ignore", invalid="ignore", over="ignore")  # a fresh one per `with`
 NAN, YES, NO = np.array([[np.nan]]), np.array([[True]]), np.array([[False]])
@@ -90,6 +93,23 @@ class Check:
     skip: Callable | None = None
 
 
+#: id(variant table) -> (the table, its derived rows): the table is kept, so its id stays its own
+_CATALOG_ROWS: dict[int, tuple[dict, dict]] = {}
+
+
+def _catalog_rows(spec: dict) -> dict:
+    """The cache of rows derived from one variant table (:meth:`Quantities.catalog`), at most 16
+    tables; a table whose columns could still change (writeable) gets a fresh one each time."""
+    entry = _CATALOG_ROWS.get(id(spec))
+    if entry is None or entry[0] is not spec:
+        if any(getattr(a, "flags", None) is None or a.flags.writeable for a in spec.values()):
+            return {}
+        if len(_CATALOG_ROWS) >= 16:  # variant_subset() and single_variant() keep theirs: a few suffice
+            _CATALOG_ROWS.clear()
+        entry = _CATALOG_ROWS[id(spec)] = (spec, {})
+    return entry[1]
+
+
 class Quantities:
     """What the checks read, computed once per evaluation and only when a check asks for it.
 
@@ -105,17 +125,31 @@ class Quantities:
 
     def __init__(self, batch: DutyBatch, spec: dict[str, np.ndarray], options: SelectionOptions):
         self.options = options
-        self.batch = batch.scaled(options.service_factor)
+        # the options validated the factor; at 1 the batch is its own scaled copy
+        self.batch = batch if options.service_factor == 1.0 else batch.scaled(options.service_factor)
         self.spec = spec
         self.D, self.V = len(self.batch), len(spec["code"])
         self.notes: dict[str, list] = {}
+        self._rows = _catalog_rows(spec)
 
     # shapes: per duty (D, 1), per variant (1, V), a scalar (1, 1)
     def per_duty(self, x) -> np.ndarray:
         return np.asarray(x, dtype=float).reshape(self.D, 1)
 
     def per_variant(self, name: str) -> np.ndarray:
-        return np.asarray(self.spec[name], dtype=float).reshape(1, self.V)
+        """A variant column as a read-only (1, V) float row (built once per variant table)."""
+        return self.catalog(name, lambda: np.asarray(self.spec[name], dtype=float).reshape(1, self.V))
+
+    def catalog(self, key: str, make: Callable[[], np.ndarray]) -> np.ndarray:
+        """What ``make()`` derives from the variant table alone, built once per table, read-only."""
+        row = self._rows.get(key)
+        if row is None:
+            row = make()
+            if row.flags.writeable:
+                row = row.copy()
+                row.flags.writeable = False
+            self._rows[key] = row
+        return row
 
     def flag(self, x) -> np.ndarray:
         return np.asarray(x, dtype=bool).reshape(self.D, 1)
@@ -211,6 +245,17 @@ class Quantities:
         """The output bearing's figures (catalog p. 12-14): Mmax, Frmax, Famax, L10 life, fs and its limit."""
         b, o = self.batch, self.options
         has_mom = self.has_momentary
+        oscillating = np.isfinite(b.oscillation[:, 0])
+        if o.static_safety is not None:
+            fs_min = self.scalar(o.static_safety)
+        else:  # list 4: impact (a momentary event) 3, oscillation 2, normal 1.5; high accuracy 3
+            limits = {(i, s): static_safety_limit(impact=i, oscillating=s, high_accuracy=o.high_accuracy)
+                      for i in (False, True) for s in (False, True)}
+            fs_min = self.per_duty([limits[(bool(i), bool(s))] for i, s in zip(has_mom, oscillating)])
+        loads = self.flag(b.has_loads)
+        if not b.has_loads.any():  # every figure would be masked out (NaN) by the checks; list 4 still applies
+            nan = self.per_duty(np.full(self.D, np.nan))
+            return dict(loads=loads, Mmax=nan, Frmax=nan, Famax=nan, life=nan, fs=nan, fs_min=fs_min)
         Frmax = np.maximum(b.radial_load.max(axis=1), np.where(has_mom, b.momentary[:, 4], 0.0))  # an impact's
         Famax = np.maximum(b.axial_load.max(axis=1), np.where(has_mom, b.momentary[:, 5], 0.0))  # loads count in P0, Mmax
         Lr, La = self.per_duty(b.radial_arm), self.per_duty(b.axial_arm)
@@ -221,7 +266,6 @@ class Quantities:
             Frav = self.per_duty(power_mean_load(b.radial_load, w, W))
             Faav = self.per_duty(power_mean_load(b.axial_load, w, W))
             Pc = dynamic_equivalent_kernel(Frav, Faav, Lr, La, offset, dp)[0]
-            oscillating = np.isfinite(b.oscillation[:, 0])
             C = self.per_variant("dynamic_rating")
             life = rotating_life_kernel(C, Pc, self.per_duty(self.average_speed), o.load_factor)
             if oscillating.any():
@@ -231,13 +275,7 @@ class Quantities:
                 life = np.where(self.per_duty(oscillating), swinging, life)
             P0 = static_equivalent_kernel(self.per_duty(Frmax), self.per_duty(Famax), Mmax, dp)
             fs = static_safety_kernel(self.per_variant("static_rating"), P0)
-        if o.static_safety is not None:
-            fs_min = self.scalar(o.static_safety)
-        else:  # list 4: impact (a momentary event) 3, oscillation 2, normal 1.5; high accuracy 3
-            limits = {(i, s): static_safety_limit(impact=i, oscillating=s, high_accuracy=o.high_accuracy)
-                      for i in (False, True) for s in (False, True)}
-            fs_min = self.per_duty([limits[(bool(i), bool(s))] for i, s in zip(has_mom, oscillating)])
-        return dict(loads=self.flag(b.has_loads), Mmax=Mmax, Frmax=self.per_duty(Frmax), Famax=self.per_duty(Famax),
+        return dict(loads=loads, Mmax=Mmax, Frmax=self.per_duty(Frmax), Famax=self.per_duty(Famax),
                     life=life, fs=fs, fs_min=fs_min)
 
     @functools.cached_property
@@ -256,7 +294,7 @@ class Quantities:
         if b.acceleration is not None:
             return b.acceleration
         live = b.duration > 0
-        first = np.take_along_axis(b.speed, live.argmax(axis=1)[:, None], axis=1)
+        first = b.speed[np.arange(len(b.speed)), live.argmax(axis=1)][:, None]  # each duty's first lasting phase
         steady = np.all((b.speed == first) | ~live, axis=1)
         return np.zeros_like(b.speed) if steady.all() else None
 
@@ -331,6 +369,8 @@ def _momentary_torque(q):
 
 def _momentary_count_check(q):
     m = q.batch.momentary
+    if not q.has_momentary.any():  # no event: equation 8 has nothing to count (NaN, not applicable)
+        return q.per_duty(np.full(q.D, np.nan)), q.per_duty(m[:, 3]), q.flag(np.isfinite(m[:, 3]))
     with _quiet():
         allowable = momentary_count_kernel(q.per_duty(np.abs(m[:, 1])) * q.ratio, q.per_duty(m[:, 2]))
     occurrences = m[:, 3]
@@ -363,7 +403,8 @@ def _wave_generator_life_check(q):
 def _largest_against(column: str):
     def compute(q):
         limit = q.per_variant(column)
-        return q.largest_torque, limit, (YES if np.isfinite(limit).all() else np.isfinite(limit))
+        given = q.catalog(column + " given", lambda: YES if np.isfinite(limit).all() else np.isfinite(limit))
+        return q.largest_torque, limit, given
     return compute
 
 
@@ -444,8 +485,10 @@ def _inertia_ratio_check(q):
 def _motor_axial_load(q):
     """The wave generator's axial force (catalog p. 22) at the largest torque, on a 2XH's motor bearing."""
     o = q.options
-    is_2xh = q.flag(True) & (np.char.startswith(q.spec["model"].astype(str), "2XH").reshape(1, q.V))
-    angle, coefficient = axial_force_terms(q.ratio)
+    is_2xh = q.flag(True) & q.catalog("2XH", lambda: np.array([str(m).startswith("2XH") for m in q.spec["model"]],
+                                                                 dtype=bool).reshape(1, q.V))
+    # θ and the coefficient of each variant's ratio, as the catalog's table gives them (axial_force_terms)
+    angle, coefficient = q.per_variant("axial_force_angle"), q.per_variant("axial_force_coefficient")
     force = axial_force_kernel(q.largest_torque, q.per_variant("size") * SIZE_TO_PITCH_DIAMETER, angle, coefficient)
     applicable = is_2xh & (o.max_motor_axial_load is not None)
     return np.where(is_2xh, force, np.nan), q.scalar(o.max_motor_axial_load), applicable
@@ -584,6 +627,8 @@ CHECKS: tuple[Check, ...] = (
           needs="the input shaft loads (DutyCycle input_radial_load, input_axial_load)", skip=_no_input_loads),
 )
 CHECK = {c.name: c for c in CHECKS}
+#: (checks, 1) True where a check's limit is an upper one, in the order of :data:`CHECKS`
+UPPER = np.array([[c.upper] for c in CHECKS])
 #: which life basis each life check uses
 LIFE_CHECKS = ("wave_generator_life", "bearing_life")
 
@@ -671,6 +716,35 @@ def margin(name: str, value, limit, applicable) -> np.ndarray:
     if np.all(applicable):
         return m
     return np.where(applicable, m, np.nan)
+
+
+def one_duty_arrays(results: dict, V: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Value, limit, applicable and margin of every check for one duty, each (checks, V), rows in
+    the order of :data:`CHECKS`: :func:`margin` of all checks in one pass (the same numbers).
+
+    Parameters
+    ----------
+    results : dict
+        As :func:`evaluate` returns it for a batch of one duty.
+    V : int
+        The number of variants.
+
+    Examples
+    --------
+    >>> from csfmini.sizing.checks import variant_subset
+    >>> from csfmini import DutyCycle
+    >>> out = evaluate(DutyBatch.from_duties([DutyCycle([2.0], [10.0], [1.0])]), variant_subset(), SelectionOptions())
+    >>> value, limit, applicable, m = one_duty_arrays(out, 39)
+    >>> m.shape == (len(CHECKS), 39), bool(m[0, 0] == margin("average_torque", *out["average_torque"])[0, 0])
+    (True, True)
+    """
+    C = len(CHECKS)
+    value, limit, applicable = np.empty((C, V)), np.empty((C, V)), np.empty((C, V), dtype=bool)
+    for i, c in enumerate(CHECKS):  # each part is (1, 1) or (1, V), broadcast into its row
+        value[i], limit[i], applicable[i] = results[c.name]
+    m = np.where(UPPER, relative_margin(value, limit, True), relative_margin(value, limit, False))
+    m[~applicable] = np.nan
+    return value, limit, applicable, m
 
 
 def holds(m: np.ndarray, applicable) -> np.ndarray:
