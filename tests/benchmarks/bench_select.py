@@ -4,6 +4,7 @@ run.py (`make bench`), or alone: ``python tests/benchmarks/bench_select.py [--pr
 from __future__ import annotations
 
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -32,8 +33,13 @@ def cases() -> dict:
 
 
 def benchmarks(rng: np.random.Generator) -> list[tuple[str, float, float]]:
-    """(name, median seconds, target seconds) of each benchmark."""
-    return [(name, median_time(fn, 50, 10), TARGET) for name, fn in cases().items()]
+    """(name, median seconds, target seconds) of each benchmark: wall time, and CPU time (the
+    process's, single-threaded code: what a shared machine's load does not inflate)."""
+    out = []
+    for name, fn in cases().items():
+        out.append((name + " (wall)", median_time(fn, 50, 10), TARGET))
+        out.append(("  same, CPU time", median_time(fn, 50, 10, clock=time.process_time), TARGET))
+    return out
 
 
 if __name__ == "__main__":

@@ -19,14 +19,16 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 
 
-def median_time(fn, repeat: int, number: int = 1) -> float:
+def median_time(fn, repeat: int, number: int = 1, clock=time.perf_counter) -> float:
+    """Median seconds per call of ``fn`` over ``repeat`` rounds of ``number`` calls, by ``clock``
+    (wall time; ``time.process_time`` for the CPU time, which a loaded machine does not inflate)."""
     fn()  # warm caches
     times = []
     for _ in range(repeat):
-        t0 = time.perf_counter()
+        t0 = clock()
         for _ in range(number):
             fn()
-        times.append((time.perf_counter() - t0) / number)
+        times.append((clock() - t0) / number)
     return statistics.median(times)
 
 
