@@ -12,7 +12,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .errors import InvalidInputError, OutOfRangeError
-from .units import magnitude
+from .units import magnitude, masked_reason, refuse_masked
 
 _SIGNS = {
     "any": (None, "any finite number"),
@@ -33,9 +33,18 @@ def as_array(name: str, value: Any, unit: str, sign: str = "any") -> np.ndarray:
     """Return ``value`` as a float64 array, checked to be finite and of the given sign.
 
     ``unit`` is the SI unit the caller works in (a pint quantity is converted to it and stripped);
-    ``sign`` is ``"any"``, ``"nonnegative"`` or ``"positive"``.
+    ``sign`` is ``"any"``, ``"nonnegative"`` or ``"positive"``. Masked arrays and missing values
+    (``numpy.ma.masked``, ``pd.NA`` in a nullable pandas column) are refused by name
+    (:class:`~csfmini.errors.MaskedInputError`): a mask is not data, and dropping it would compute
+    the masked-out values as if they were.
+
+    >>> as_array("torque", np.ma.masked_array([-7001.0, 7000.0], mask=[1, 0]), "N*m")
+    Traceback (most recent call last):
+    ...
+    csfmini.errors.MaskedInputError: torque is a numpy masked array (1 of 2 values masked, the first at index 0): masked values are not data; fill or drop them (e.g. .filled() / .compressed())
     """
-    raw = magnitude(value, unit, name)
+    refuse_masked(name, value)
+    raw = refuse_masked(name, magnitude(value, unit, name))
     if isinstance(raw, np.ndarray) and raw.dtype.kind in "fiu":
         arr = raw.astype(float, copy=False)
     else:

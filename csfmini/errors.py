@@ -12,8 +12,10 @@ __all__ = [
     "ModelRequiredError",
     "InvalidCodeError",
     "InvalidInputError",
+    "MaskedInputError",
     "OutOfRangeError",
     "DutyCycleError",
+    "MaskedDutyCycleError",
     "CurveUnavailableError",
     "CurveDataError",
 ]
@@ -41,12 +43,23 @@ class InvalidInputError(ValueError):
     """A numeric argument that is NaN, infinite, of the wrong sign or of the wrong shape."""
 
 
+class MaskedInputError(InvalidInputError):
+    """Masked or missing values given as data: a ``numpy.ma.MaskedArray`` (or ``numpy.ma.masked``),
+    or a pandas ``pd.NA`` in a nullable column (``Float64``, ``Int64``). csfmini does not guess what
+    a masked value stands for; the message names the argument and says how to fill or drop them."""
+
+
 class OutOfRangeError(InvalidInputError):
     """A value outside the range that a table, curve or formula covers."""
 
 
 class DutyCycleError(InvalidInputError):
     """A duty cycle whose phases cannot be evaluated (names the phase and the field)."""
+
+
+class MaskedDutyCycleError(DutyCycleError, MaskedInputError):
+    """Masked or missing values in a duty cycle's phases: both a :class:`DutyCycleError` (the
+    duty cycle's readers raise only that) and a :class:`MaskedInputError`."""
 
 
 class CurveUnavailableError(CatalogError):

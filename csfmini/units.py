@@ -30,8 +30,9 @@ import math
 from typing import Any
 
 import numpy as np
+import pandas as pd
 
-from .errors import CatalogError, InvalidInputError, OutOfRangeError
+from .errors import CatalogError, InvalidInputError, MaskedInputError, OutOfRangeError
 
 __all__ = [
     "INCH", "LBF", "INLB", "ARCMIN", "ARCSEC", "RPM",
@@ -58,6 +59,93 @@ def _show(value: Any) -> str:
     return text if len(text) <= 80 else text[:60] + f"... ({len(text)} characters)"
 
 
+MASKED_HINT = "masked values are not data; fill or drop them (e.g. .filled() / .compressed())"
+MISSING_HINT = "missing values are not data; fill or drop them (e.g. .fillna() / .dropna())"
+
+
+_PLAIN = {float, int, np.float64, np.int64, str, bool}
+
+
+def _is_missing_scalar(x: Any) -> bool:
+    return x is pd.NA or x is pd.NaT or isinstance(x, np.ma.MaskedArray)
+
+
+def masked_reason(value: Any) -> str | None:
+    """Why ``value`` holds masked or missing values rather than data, or None when it holds none.
+
+    Masked: a :class:`numpy.ma.MaskedArray` (``numpy.ma.masked`` too), whatever its mask (the
+    mask says the values are not all data, and csfmini does not guess which to use); missing: a
+    ``pd.NA`` (or ``pd.NaT``) in a pandas nullable column (``Float64``, ``Int64``), or as an
+    element of a list. A plain NaN is not missing here: the finiteness checks name it.
+
+    >>> masked_reason(np.ma.masked_array([1.0, 2.0], mask=[1, 0]))
+    'is a numpy masked array (1 of 2 values masked, the first at index 0): masked values are not data; fill or drop them (e.g. .filled() / .compressed())'
+    >>> masked_reason([1.0, 2.0]) is None
+    True
+    """
+    if isinstance(value, np.ma.MaskedArray):
+        if value is np.ma.masked:
+            return f"is numpy.ma.masked, a masked value: {MASKED_HINT}"
+        mask = np.ma.getmaskarray(value)
+        count = int(mask.sum())
+        if count == 0:
+            return f"is a numpy masked array (no value masked): {MASKED_HINT}"
+        first = tuple(int(i) for i in np.unravel_index(int(np.argmax(mask)), mask.shape))
+        at = first[0] if len(first) == 1 else first
+        return f"is a numpy masked array ({count} of {mask.size} values masked, the first at index {at}): {MASKED_HINT}"
+    if value is pd.NA or value is pd.NaT:
+        return f"is {value!r}, a missing value: {MISSING_HINT}"
+    if isinstance(value, pd.DataFrame):
+        for column in value.columns:
+            reason = masked_reason(value[column])
+            if reason is not None:
+                return f"column {column!r} {reason}"
+        return None
+    if isinstance(value, (pd.Series, pd.Index, pd.api.extensions.ExtensionArray)):
+        if not isinstance(value.dtype, pd.api.extensions.ExtensionDtype) and value.dtype != object:
+            return None  # a float64 NaN is for the finiteness check
+        na = np.array(pd.isna(value), dtype=bool)
+        if value.dtype == object:
+            na &= np.array([_is_missing_scalar(x) for x in np.asarray(value, dtype=object)], dtype=bool)
+        if not na.any():
+            return None
+        return (f"holds {int(na.sum())} missing value(s) (pd.NA in its {value.dtype} values, the first at position "
+                f"{int(np.argmax(na))}): {MISSING_HINT}")
+    if isinstance(value, (list, tuple)):
+        if set(map(type, value)) <= _PLAIN:
+            return None
+        for i, x in enumerate(value):
+            if isinstance(x, (list, tuple)):
+                reason = masked_reason(x)
+                if reason is not None:
+                    return f"at index {i} {reason}"
+            elif _is_missing_scalar(x):
+                kind = "a masked value" if isinstance(x, np.ma.MaskedArray) else f"{x!r}, a missing value"
+                return f"holds {kind} at index {i}: {MASKED_HINT if isinstance(x, np.ma.MaskedArray) else MISSING_HINT}"
+    if isinstance(value, np.ndarray) and value.dtype == object:
+        if set(map(type, value.ravel())) <= _PLAIN:
+            return None
+        for i, x in enumerate(value.ravel()):
+            if _is_missing_scalar(x):
+                return f"holds a masked or missing value ({x!r}) at flat index {i}: {MISSING_HINT}"
+    return None
+
+
+def refuse_masked(name: str, value: Any, error: type = MaskedInputError) -> Any:
+    """Raise ``error`` (a :class:`~csfmini.errors.MaskedInputError`) naming ``name`` when ``value``
+    holds masked or missing values (:func:`masked_reason`); else return ``value``.
+
+    >>> refuse_masked("torque", np.ma.masked)
+    Traceback (most recent call last):
+    ...
+    csfmini.errors.MaskedInputError: torque is numpy.ma.masked, a masked value: masked values are not data; fill or drop them (e.g. .filled() / .compressed())
+    """
+    reason = masked_reason(value)
+    if reason is not None:
+        raise error(f"{name} {reason}")
+    return value
+
+
 def _numbers(name: str, value: Any, unit: str | None, label: str) -> Any:
     """``value`` checked: a finite number or non-empty array of finite numbers [``unit``].
 
@@ -67,7 +155,8 @@ def _numbers(name: str, value: Any, unit: str | None, label: str) -> Any:
     Series stays a Series); anything else as a float array. (csfmini._validate imports this
     module, so the check lives here, with the same messages.)
     """
-    raw = value if unit is None else magnitude(value, unit, name)
+    refuse_masked(name, value)
+    raw = value if unit is None else refuse_masked(name, magnitude(value, unit, name))
     if isinstance(raw, np.ndarray) and raw.dtype.kind in "fiu":
         arr = raw
     else:

@@ -2,8 +2,9 @@
 
 One table, :data:`PHASE_FIELDS`, names each phase field with its unit, the unit pint converts
 from, its sign rule and its CSV column; :func:`number` and :func:`float_array` refuse what only
-looks like a number (strings, booleans, integers beyond the float range), naming the phase and
-the field. Used by :mod:`~csfmini.sizing.events`, :mod:`~csfmini.sizing.duty` and
+looks like a number (strings, booleans, complex numbers, integers beyond the float range) and
+masked or missing values (a ``numpy.ma`` masked array, ``pd.NA`` in a nullable column: a
+:class:`~csfmini.errors.MaskedDutyCycleError`), naming the phase and the field. Used by :mod:`~csfmini.sizing.events`, :mod:`~csfmini.sizing.duty` and
 :mod:`~csfmini.sizing.duty_files`.
 """
 
@@ -16,8 +17,8 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from ..errors import DutyCycleError, InvalidInputError
-from ..units import magnitude
+from ..errors import DutyCycleError, InvalidInputError, MaskedDutyCycleError
+from ..units import MISSING_HINT, magnitude, masked_reason, refuse_masked
 
 __all__ = ["PHASE_FIELDS", "REQUIRED_FIELDS", "OPTIONAL_FIELDS", "CSV_ALIASES", "CSV_EXTRA", "SIGN_TEXT",
            "is_real_type", "not_a_number", "number", "float_array", "first_index"]
@@ -64,8 +65,11 @@ def not_a_number(where: str, field: str, value: Any, unit: str) -> DutyCycleErro
 
 def number(where: str, field: str, value: Any, unit: str, pint_unit: str, sign: str = "any") -> float:
     """One validated number (the momentary event, the arms, the oscillation)."""
+    refuse_masked(f"{where}: {field}", value, MaskedDutyCycleError)
     try:
-        x = magnitude(value, pint_unit, f"{where}: {field}")
+        x = refuse_masked(f"{where}: {field}", magnitude(value, pint_unit, f"{where}: {field}"), MaskedDutyCycleError)
+    except MaskedDutyCycleError:
+        raise
     except InvalidInputError as exc:
         raise DutyCycleError(str(exc)) from None
     if isinstance(x, np.ndarray) and x.ndim == 0:
@@ -90,8 +94,14 @@ def float_array(field: str, value: Any, label) -> np.ndarray:
     because numpy would turn ``[1.0, True]`` into ``[1.0, 1.0]`` and ``["3"]`` into text.
     """
     unit, pint_unit = PHASE_FIELDS[field][:2]
+    if isinstance(value, (pd.Series, pd.Index, pd.api.extensions.ExtensionArray)) and masked_reason(value) is not None:
+        i = first_index(np.array(pd.isna(value), dtype=bool))
+        raise MaskedDutyCycleError(f"{label(i)}: {field} is missing (pd.NA in a {value.dtype} column): {MISSING_HINT}")
+    refuse_masked(field, value, MaskedDutyCycleError)
     try:
-        raw = magnitude(value, pint_unit, field)
+        raw = refuse_masked(field, magnitude(value, pint_unit, field), MaskedDutyCycleError)
+    except MaskedDutyCycleError:
+        raise
     except InvalidInputError as exc:
         raise DutyCycleError(str(exc)) from None
     if isinstance(raw, (pd.Series, pd.Index)):

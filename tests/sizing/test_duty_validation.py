@@ -100,7 +100,7 @@ def test_arrays_of_booleans_or_text_are_refused(array):
 def test_series_and_integer_arrays_are_numbers():
     d = DutyCycle(pd.Series([1, 2], dtype="Int64"), np.array([10, 20], dtype=np.int32), pd.Series([1.0, 1.0]))
     assert d.torque.dtype == float and d.torque.tolist() == [1.0, 2.0] and d.speed.tolist() == [10.0, 20.0]
-    with pytest.raises(DutyCycleError, match=r"phase 2 \('phase 2'\): torque must be finite \[N·m\], got nan"):
+    with pytest.raises(DutyCycleError, match=r"phase 2 \('phase 2'\): torque is missing \(pd.NA in a Int64 column\)"):
         DutyCycle(pd.Series([1, None], dtype="Int64"), [1, 1], [1, 1])
 
 

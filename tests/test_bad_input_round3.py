@@ -1,0 +1,188 @@
+"""Bad input, round three (issue 19): values that only look like data are refused by name in the
+shared input checks, so every public function refuses them the same way.
+
+Class 1: masked arrays (``numpy.ma``) and pandas missing values (``pd.NA`` in ``Float64`` /
+``Int64`` columns). Class 2: complex numbers and booleans that are not booleans. Each test
+calls the public function with a valid argument set (the catalog's own example values), replaces
+one argument by the bad value and expects the named error; the same call with the argument's
+plain value must pass, so the test fails if the check refuses good data too.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import pytest
+
+import csfmini
+from csfmini import DutyCycle, Motor, SelectionOptions, units
+from csfmini.errors import InvalidInputError, MaskedDutyCycleError, MaskedInputError
+from csfmini.formulas import efficiency, input_shaft
+
+# (public function, valid keyword arguments, the numeric arguments to replace)
+CALLS = [
+    (csfmini.average_load_torque, dict(torque=[3.0, 1.0], output_speed=[30.0, 60.0], duration=[0.1, 0.4])),
+    (csfmini.average_output_speed, dict(output_speed=[30.0, 60.0], duration=[0.1, 0.4])),
+    (csfmini.momentary_torque_count, dict(input_speed=3000.0, duration=0.1)),
+    (csfmini.wave_generator_life, dict(rated_torque=2.4, average_torque=1.5, average_input_speed=2000.0)),
+    (csfmini.torsion_angle, dict(torque=[0.5, 1.0], T1=0.29, T2=0.75, K1=340.0, K2=470.0, K3=570.0)),
+    (csfmini.torque_for_angle, dict(angle=[0.001, 0.002], T1=0.29, T2=0.75, K1=340.0, K2=470.0, K3=570.0)),
+    (csfmini.lost_motion, dict(torque=0.1, T1=0.29, T2=0.75, K1=340.0, K2=470.0, K3=570.0)),
+    (csfmini.natural_frequency, dict(K1=340.0, load_inertia=0.01)),
+    (csfmini.average_bearing_load, dict(load=[100.0, 50.0], output_speed=[30.0, 60.0], duration=[0.1, 0.4])),
+    (csfmini.max_moment_load, dict(radial_load=100.0, axial_load=50.0, radial_arm=0.02, axial_arm=0.01, offset=0.0085)),
+    (csfmini.dynamic_equivalent_load, dict(radial_load=100.0, axial_load=50.0, radial_arm=0.02, axial_arm=0.01,
+                                           offset=0.0085, pitch_diameter=0.035)),
+    (csfmini.static_equivalent_load, dict(max_radial_load=100.0, max_axial_load=50.0, max_moment=2.0,
+                                          pitch_diameter=0.035)),
+    (csfmini.static_safety_factor, dict(static_rating=[7000.0, 7000.0], static_equivalent_load=[100.0, 200.0])),
+    (csfmini.output_bearing_life, dict(dynamic_rating=4500.0, equivalent_load=300.0, average_output_speed=30.0)),
+    (csfmini.oscillating_bearing_life, dict(dynamic_rating=4500.0, equivalent_load=300.0, oscillations_per_minute=10.0,
+                                            half_angle=45.0)),
+    (csfmini.speed_ratio, dict(R=[50.0, 100.0], fixed="circular_spline", input="wave_generator", output="flexspline")),
+    (csfmini.axial_force, dict(output_torque=2.0, size=8, ratio=100)),
+    (csfmini.torque_ratio, dict(load_torque=[1.0, 2.0], rated_torque=2.4)),
+    (csfmini.compensated_efficiency, dict(efficiency=0.7, compensation_coefficient=0.9, torque_ratio=0.5)),
+    (csfmini.inertia_ratio, dict(load_inertia=0.01, ratio=100, gear_inertia=3e-7, motor_inertia=2e-7)),
+    (csfmini.phase_peak_speed, dict(speed=[30.0, 60.0], duration=[0.1, 0.4], acceleration=[10.0, 0.0])),
+    (efficiency.efficiency_at_rated_torque, dict(size=14, ratio=50, input_speed=[1000.0, 2000.0], ambient_temperature=20.0)),
+    (efficiency.input_torque, dict(size=14, ratio=50, output_torque=[2.0, 3.0], input_speed=1000.0,
+                                   ambient_temperature=20.0)),
+    (input_shaft.input_shaft_allowable_radial_load, dict(size=14, axial_load=[8.0, 10.0])),
+    (units.to_inlb, dict(torque=[1.0, 2.0])),
+    (units.from_mm, dict(length=[1.0, 2.0])),
+]
+NUMERIC = {"fixed", "input", "output", "size", "ratio"}
+CASES = [(fn, kwargs, k) for fn, kwargs in CALLS for k in kwargs if k not in NUMERIC]
+
+
+def _id(case) -> str:
+    fn, _, k = case
+    return f"{fn.__name__}-{k}"
+
+
+def _masked(value):
+    arr = np.atleast_1d(np.asarray(value, dtype=float))
+    mask = np.zeros(arr.shape, bool)
+    mask[0] = True
+    return np.ma.masked_array(-arr, mask=mask)  # the masked-out value is a wrong one: it must not count
+
+
+@pytest.mark.parametrize("case", CASES, ids=map(_id, CASES))
+def test_masked_array_refused_by_name(case):
+    """A masked array: the mask is not dropped (static_safety_factor once returned the masked-out
+    -70.01), it is refused, naming the argument."""
+    fn, kwargs, k = case
+    fn(**kwargs)  # the valid call passes
+    with pytest.raises(MaskedInputError, match=rf"^{k} is a numpy masked array .*masked values are not data"):
+        fn(**{**kwargs, k: _masked(kwargs[k])})
+
+
+@pytest.mark.parametrize("case", CASES, ids=map(_id, CASES))
+def test_masked_scalar_refused_by_name(case):
+    """``np.ma.masked`` once raised a TypeError from numpy ('invert' not supported)."""
+    fn, kwargs, k = case
+    with pytest.raises(MaskedInputError, match=rf"^{k} is numpy.ma.masked"):
+        fn(**{**kwargs, k: np.ma.masked})
+
+
+@pytest.mark.parametrize("case", CASES, ids=map(_id, CASES))
+def test_pandas_na_refused_real_values_accepted(case):
+    """A nullable pandas column: pd.NA is refused by name; the same column without NA computes
+    exactly as the plain float array does."""
+    fn, kwargs, k = case
+    values = np.atleast_1d(np.asarray(kwargs[k], dtype=float))
+    with pytest.raises(MaskedInputError, match=rf"^{k} holds 1 missing value\(s\) \(pd.NA"):
+        fn(**{**kwargs, k: pd.array([pd.NA, *values[1:]] if len(values) > 1 else [pd.NA], dtype="Float64")})
+    expected = fn(**{**kwargs, k: values})
+    got = fn(**{**kwargs, k: pd.array(values, dtype="Float64")})
+    assert _numbers(got) == _numbers(expected)
+
+
+def _numbers(out) -> list:
+    """The numeric parts of a result (a CurveValue also carries its source text), as lists."""
+    parts = out if isinstance(out, tuple) else (out,)
+    return [np.asarray(p, dtype=float).tolist() for p in parts if not isinstance(p, str)]
+
+
+@pytest.mark.parametrize("case", CASES, ids=map(_id, CASES))
+def test_na_in_a_list_refused(case):
+    fn, kwargs, k = case
+    with pytest.raises(MaskedInputError, match=rf"^{k} holds <NA>, a missing value at index 0"):
+        fn(**{**kwargs, k: [pd.NA, 1.0]})
+
+
+def test_masked_array_without_a_masked_value_is_refused_too():
+    """Any MaskedArray is refused, even with nothing masked: the result would no longer say which
+    values were masked, and whether a call passes must not depend on the data under the mask."""
+    with pytest.raises(MaskedInputError, match=r"no value masked"):
+        csfmini.static_safety_factor(np.ma.masked_invalid([7000.0, 7000.0]), 100.0)
+
+
+def test_masked_issue_examples():
+    """The issue's examples: static_safety_factor([-7001 (masked), 7000], 100) returned [-70.01, 70];
+    wave_generator_life returned negative hours; DutyCycle kept a masked NaN acceleration."""
+    with pytest.raises(MaskedInputError, match="static_rating"):
+        csfmini.static_safety_factor(np.ma.masked_array([-7001.0, 7000.0], mask=[1, 0]), 100.0)
+    with pytest.raises(MaskedInputError, match="average_torque"):
+        csfmini.wave_generator_life(2.4, np.ma.masked_array([-1.0, 1.0], mask=[1, 0]), 2000.0)
+    with pytest.raises(MaskedDutyCycleError, match="^acceleration is a numpy masked array"):
+        DutyCycle([1.0, 2.0], [10, 10], [1, 1], acceleration=np.ma.masked_invalid([np.nan, 0.0]))
+
+
+@pytest.mark.parametrize("field", ["torque", "speed", "duration", "radial_load", "acceleration", "peak_speed"])
+def test_duty_cycle_masked_and_na(field):
+    """The duty cycle's readers: a MaskedDutyCycleError is both a DutyCycleError (all they raise)
+    and a MaskedInputError."""
+    base = dict(torque=[1.0, 2.0], speed=[10.0, 20.0], duration=[1.0, 1.0], radial_load=[10.0, 10.0], radial_arm=0.01,
+                acceleration=[0.0, 0.0], peak_speed=[10.0, 20.0])
+    args = lambda **kw: ({**base, **kw}.pop("torque"), {**base, **kw}.pop("speed"), {**base, **kw}.pop("duration"))
+    rest = lambda **kw: {k: v for k, v in {**base, **kw}.items() if k not in ("torque", "speed", "duration")}
+    bad = np.ma.masked_array(base[field], mask=[0, 1])
+    with pytest.raises(MaskedDutyCycleError, match=rf"^{field} is a numpy masked array"):
+        DutyCycle(*args(**{field: bad}), **rest(**{field: bad}))
+    frame = pd.DataFrame({"torque_Nm": base["torque"], "speed_rpm": base["speed"], "duration_s": base["duration"]})
+    column = {"torque": "torque_Nm", "speed": "speed_rpm", "duration": "duration_s", "radial_load": "radial_load_N",
+              "acceleration": "acceleration_rad_per_s2", "peak_speed": "peak_speed_rpm"}[field]
+    frame[column] = pd.array([base[field][0], pd.NA], dtype="Float64")
+    kw = {"radial_arm": 0.01} if field == "radial_load" else {}
+    with pytest.raises(MaskedDutyCycleError, match=rf"^phase 2 \('phase 2'\): {field} is missing \(pd.NA in a Float64 column\)"):
+        DutyCycle.from_frame(frame, **kw)
+    frame[column] = pd.array(base[field], dtype="Float64")
+    d = DutyCycle.from_frame(frame, **kw)
+    np.testing.assert_array_equal(getattr(d, field), base[field])
+
+
+def test_duty_cycle_nullable_integer_and_masked_event():
+    frame = pd.DataFrame({"torque_Nm": pd.array([1, 2], dtype="Int64"), "speed_rpm": pd.array([10, pd.NA], dtype="Int64"),
+                          "duration_s": [1.0, 1.0]})
+    with pytest.raises(MaskedDutyCycleError, match=r"^phase 2 \('phase 2'\): speed is missing \(pd.NA in a Int64 column\)"):
+        DutyCycle.from_frame(frame)
+    with pytest.raises(MaskedDutyCycleError, match="^momentary: torque is numpy.ma.masked"):
+        DutyCycle([1.0], [10.0], [1.0], momentary=(np.ma.masked, 10.0, 0.1))
+    with pytest.raises(MaskedDutyCycleError, match="^oscillation: half_angle is numpy.ma.masked"):
+        DutyCycle([1.0], [10.0], [1.0], radial_load=10.0, radial_arm=0.01, oscillation=(10.0, np.ma.masked))
+
+
+@pytest.mark.parametrize("field", ["required_life", "service_factor", "ambient_temperature", "load_inertia", "efficiency"])
+def test_options_masked(field):
+    with pytest.raises(MaskedInputError, match=rf"^{field} is numpy.ma.masked"):
+        SelectionOptions(**{field: np.ma.masked})
+
+
+@pytest.mark.parametrize("field", ["rated_torque", "peak_torque", "max_speed", "inertia"])
+def test_motor_masked(field):
+    kw = dict(rated_torque=0.1, peak_torque=0.3, max_speed=5000.0, inertia=1e-6)
+    with pytest.raises(MaskedInputError, match=rf"^{field} is numpy.ma.masked"):
+        Motor(**{**kw, field: np.ma.masked})
+
+
+def test_motor_figures_masked():
+    with pytest.raises(MaskedInputError, match=r"^torque is a numpy masked array"):
+        csfmini.motor_figures(8, 100, 3e-7, np.ma.masked_array([1.0, 1.0], mask=[1, 0]), [30.0, 30.0], [0.1, 0.1],
+                              [0.0, 0.0], efficiency=1.0)
+
+
+def test_errors_subclass_value_error():
+    assert issubclass(MaskedInputError, InvalidInputError) and issubclass(MaskedInputError, ValueError)
+    assert issubclass(MaskedDutyCycleError, csfmini.DutyCycleError) and issubclass(MaskedDutyCycleError, MaskedInputError)
