@@ -12,7 +12,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .errors import InvalidInputError, OutOfRangeError
-from .units import magnitude, masked_reason, refuse_masked
+from .units import complex_error, magnitude, masked_reason, refuse_masked, show_value
 
 _SIGNS = {
     "any": (None, "any finite number"),
@@ -66,23 +66,53 @@ def as_array(name: str, value: Any, unit: str, sign: str = "any") -> np.ndarray:
 _NOT_NUMBERS = (str, bytes, bool, np.bool_, complex, np.complexfloating, type(None))
 
 
+def as_bool(name: str, value: Any) -> bool:
+    """``value`` as a Python bool: only ``True``, ``False`` (and numpy's ``np.True_``, ``np.False_``)
+    are booleans. A string is refused, as ``"no"`` and ``"false"`` are truthy; so are 0 and 1 (a
+    number is not a yes or a no) and None (say False).
+
+    >>> as_bool("return_move", np.True_)
+    True
+    >>> as_bool("return_move", "no")
+    Traceback (most recent call last):
+    ...
+    csfmini.errors.InvalidInputError: return_move must be True or False, got 'no' (a string is not a boolean: any non-empty string, "no" and "false" too, would read as True)
+    """
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (str, bytes)):
+        why = ' (a string is not a boolean: any non-empty string, "no" and "false" too, would read as True)'
+    elif isinstance(value, (int, float, np.integer, np.floating)):
+        why = " (a number is not a boolean)"
+    else:
+        why = ""
+    text = repr(value)
+    text = text if len(text) <= 80 else text[:77] + "..."
+    raise InvalidInputError(f"{name} must be True or False, got {text}{why}")
+
+
 def _numbers(name: str, value: Any, raw: Any, unit: str) -> np.ndarray:
     """``raw`` as floats, refusing what only looks numeric: strings, booleans (also inside a list
     of floats, which numpy would cast to 1.0), complex numbers, None, and integers too large for
     a float."""
-    bad = InvalidInputError(f"{name} must be a number or an array of numbers [{unit}], got {value!r}")
+    bad = InvalidInputError(f"{name} must be a number or an array of numbers [{unit}], got {show_value(value, 200)}")
     try:
         probe = np.asarray(raw)
     except (TypeError, ValueError, OverflowError):
         raise bad from None
-    if probe.dtype.kind in "bUSVMmc":
+    if probe.dtype.kind == "c" or isinstance(raw, (complex, np.complexfloating)):
+        raise complex_error(name, value, unit)
+    if probe.dtype.kind in "bUSVMm":
         raise bad
     if probe.dtype.kind == "O" or isinstance(raw, (list, tuple)):
         try:
             items = np.asarray(raw, dtype=object).ravel().tolist()
         except (TypeError, ValueError):
             raise bad from None
-        if any(issubclass(k, _NOT_NUMBERS) for k in {type(x) for x in items}):
+        kinds = {type(x) for x in items}
+        if any(issubclass(k, (complex, np.complexfloating)) for k in kinds):
+            raise complex_error(name, value, unit)
+        if any(issubclass(k, _NOT_NUMBERS) for k in kinds):
             raise bad
     try:
         return np.asarray(probe, dtype=float)

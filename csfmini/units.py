@@ -53,10 +53,19 @@ NCM = 0.01  #: one newton-centimetre [N·m]
 KGCM2 = 1e-4  #: one kg·cm² [kg·m²]
 
 
-def _show(value: Any) -> str:
-    """repr of a value for a message, cut to 80 characters (a 400-digit integer, a long list)."""
-    text = repr(value)
-    return text if len(text) <= 80 else text[:60] + f"... ({len(text)} characters)"
+def show_value(value: Any, limit: int = 80) -> str:
+    """repr of a value for a message, on one line and cut to ``limit`` characters (a 400-digit
+    integer, a long list; a pandas object as its values and dtype)."""
+    if isinstance(value, (pd.Series, pd.Index)):
+        text = f"{type(value).__name__}({value.tolist()!r}, dtype={value.dtype})"
+    elif isinstance(value, pd.DataFrame):
+        text = f"DataFrame of shape {value.shape}"
+    else:
+        text = " ".join(repr(value).split())
+    return text if len(text) <= limit else text[:limit - 20] + f"... ({len(text)} characters)"
+
+
+_show = show_value
 
 
 MASKED_HINT = "masked values are not data; fill or drop them (e.g. .filled() / .compressed())"
@@ -146,6 +155,12 @@ def refuse_masked(name: str, value: Any, error: type = MaskedInputError) -> Any:
     return value
 
 
+def complex_error(name: str, value: Any, unit: str) -> InvalidInputError:
+    """The refusal of complex values for ``name``: csfmini never drops an imaginary part."""
+    return InvalidInputError(f"{name} must be real numbers [{unit}], got complex values ({_show(value)}): csfmini "
+                             "never drops an imaginary part; pass .real if the real part is meant")
+
+
 def _numbers(name: str, value: Any, unit: str | None, label: str) -> Any:
     """``value`` checked: a finite number or non-empty array of finite numbers [``unit``].
 
@@ -169,9 +184,13 @@ def _numbers(name: str, value: Any, unit: str | None, label: str) -> Any:
                 probe = np.asarray(raw, dtype=object)
         except (TypeError, ValueError, OverflowError):
             raise bad from None
+        if probe.dtype.kind == "c":
+            raise complex_error(name, value, label)
         if probe.dtype.kind not in "fiuO":
             raise bad
         if probe.dtype.kind == "O":
+            if any(isinstance(x, (complex, np.complexfloating)) for x in probe.ravel()):
+                raise complex_error(name, value, label)
             if any(isinstance(x, (str, bytes, bool, np.bool_, complex, np.complexfloating)) or x is None
                    for x in probe.ravel()):
                 raise bad

@@ -10,6 +10,8 @@ plain value must pass, so the test fails if the check refuses good data too.
 
 from __future__ import annotations
 
+import tomllib
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -186,3 +188,72 @@ def test_motor_figures_masked():
 def test_errors_subclass_value_error():
     assert issubclass(MaskedInputError, InvalidInputError) and issubclass(MaskedInputError, ValueError)
     assert issubclass(MaskedDutyCycleError, csfmini.DutyCycleError) and issubclass(MaskedDutyCycleError, MaskedInputError)
+
+
+# -- class 2: complex numbers are not real, and only booleans are booleans -----------------------------
+@pytest.mark.parametrize("case", CASES, ids=map(_id, CASES))
+@pytest.mark.parametrize("kind", ["array", "series", "list", "scalar"])
+def test_complex_refused_never_truncated(case, kind):
+    """A complex value is refused by name, also with a zero imaginary part, in an array, a pandas
+    column, a list beside floats, or alone; numpy's float cast would drop the imaginary part."""
+    fn, kwargs, k = case
+    values = np.atleast_1d(np.asarray(kwargs[k], dtype=float))
+    bad = {"array": values + 1j, "series": pd.Series(values.astype(complex)), "list": [*values[:-1], complex(values[-1], 0.0)],
+           "scalar": np.complex128(values[0])}[kind]
+    with pytest.raises(InvalidInputError, match=rf"^{k} must be real numbers .*never drops an imaginary part"):
+        fn(**{**kwargs, k: bad})
+
+
+@pytest.mark.parametrize("column", ["torque_Nm", "speed_rpm", "duration_s"])
+def test_duty_frame_complex_column_refused(column):
+    """A complex DataFrame column lost its imaginary part (torque 1+1j read as 1 N·m)."""
+    frame = pd.DataFrame({"torque_Nm": [1.0, 2.0], "speed_rpm": [10.0, 20.0], "duration_s": [1.0, 1.0]})
+    frame[column] = frame[column].astype(complex) + 1j
+    with pytest.raises(csfmini.DutyCycleError, match=r"^phase 1 \('phase 1'\): \w+ must be a number .*\(a complex number"):
+        DutyCycle.from_frame(frame)
+    with pytest.raises(csfmini.DutyCycleError, match=r"\(a complex number"):
+        DutyCycle(frame["torque_Nm"], frame["speed_rpm"], frame["duration_s"])
+
+
+NOT_BOOLEANS = ["no", "false", "", 0, 1, 1.0, None, [True]]
+
+
+@pytest.mark.parametrize("value", NOT_BOOLEANS, ids=map(repr, NOT_BOOLEANS))
+@pytest.mark.parametrize("call", [
+    lambda v: SelectionOptions(high_accuracy=v),
+    lambda v: SelectionOptions(extrapolate_curves=v),
+    lambda v: csfmini.sizing.options.static_safety_limit(impact=v),
+    lambda v: csfmini.sizing.options.static_safety_limit(oscillating=v),
+    lambda v: csfmini.sizing.options.static_safety_limit(high_accuracy=v),
+    lambda v: csfmini.motor_figures(8, 100, 3e-7, [1.0], [30.0], [0.1], [0.0], efficiency=1.0, extrapolate_curves=v),
+    lambda v: efficiency.input_torque(8, 100, 2.0, 1000.0, 20.0, pessimistic=v),
+    lambda v: efficiency.load_efficiency(8, 100, 1000.0, 20.0, 2.0, uncertainty=v),
+    lambda v: input_shaft.input_shaft_allowable_radial_load(14, 8.0, return_uncertainty=v),
+    lambda v: input_shaft.input_shaft_curve(14, uncertainty=v),
+    lambda v: csfmini.table("backlash", as_printed=v),
+], ids=["high_accuracy", "extrapolate_curves", "impact", "oscillating", "list4_high_accuracy", "motor_figures",
+        "pessimistic", "uncertainty", "return_uncertainty", "curve_uncertainty", "as_printed"])
+def test_booleans_must_be_booleans(call, value):
+    """``"no"`` is truthy: static_safety_limit(impact="no") returned 3.0 (impact) and
+    motor_figures(extrapolate_curves="no") extrapolated. Only True/False (np.bool_ too) pass."""
+    with pytest.raises(InvalidInputError, match=r"must be True or False, got "):
+        call(value)
+    call(np.False_)
+    call(True)
+
+
+def test_static_safety_limit_values_and_as_bool():
+    """List 4: 1.5 normal, 2 oscillating, 3 impact or high accuracy; numpy booleans work as bools."""
+    limit = csfmini.sizing.options.static_safety_limit
+    assert (limit(), limit(oscillating=np.True_), limit(impact=True), limit(high_accuracy=np.True_)) == (1.5, 2.0, 3.0, 3.0)
+    assert SelectionOptions(high_accuracy=np.True_).high_accuracy is True
+
+
+@pytest.mark.parametrize("text", ['"no"', '"false"', "0", "1"])
+def test_toml_return_move_must_be_a_toml_boolean(text):
+    doc = f"[motion]\nangle_deg = 90\nmove_time = 0.4\nload_inertia = 0.01\nreturn_move = {text}\n"
+    with pytest.raises(csfmini.DutyCycleError, match=r"return_move must be True or False.*\(TOML: true or false, unquoted\)"):
+        DutyCycle.from_dict(tomllib.loads(doc))
+    ok = DutyCycle.from_dict(tomllib.loads(doc.replace(f"return_move = {text}", "return_move = false")))
+    back = DutyCycle.from_dict(tomllib.loads(doc.replace(f"return_move = {text}", "return_move = true")))
+    assert back.n_phases > ok.n_phases

@@ -82,6 +82,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from .._validate import as_bool
 from ..errors import CatalogError
 
 __all__ = ["data_dir", "table_names", "table", "source", "interpreted", "errata", "HEADER_KEYS"]
@@ -303,6 +304,7 @@ def table(name: str, *, as_printed: bool = False) -> pd.DataFrame:
     '24'
     """
     _check_name(name)
+    as_printed = as_bool("as_printed", as_printed)
     df = _frame(name, as_printed).copy()
     df.attrs = {k: (dict(v) if isinstance(v, dict) else list(v)) for k, v in _frame(name, as_printed).attrs.items()}
     return df

@@ -37,7 +37,7 @@ import functools
 import numpy as np
 
 from ..catalog.series import SERIES
-from .._validate import as_array, broadcast, choice, guarded, in_range, result
+from .._validate import as_array, as_bool, broadcast, choice, guarded, in_range, result
 from ..catalog.curves import Curve, CurveFamily, CurveValue, FamilyStack, Work, blocks, curve_dir, read_curve, scratch
 from ..errors import CatalogError, InvalidInputError, OutOfRangeError
 from ..units import RPM
@@ -636,9 +636,7 @@ def load_efficiency(size: int, ratio: int, input_speed, ambient_temperature, loa
     cs, v, shape, (n, temp, T) = _prepare(size, ratio, input_speed, ambient_temperature, data_dir, load_torque=load_torque)
     cs.efficiency_family(v)._check(n, temp)
     _check_ke(cs, T, v)
-    if not isinstance(uncertainty, (bool, np.bool_)):
-        raise InvalidInputError(f"uncertainty must be True or False, got {uncertainty!r}")
-    value, u = _load_efficiency_kernel(cs, v, n, temp, T, uncertainty=bool(uncertainty))
+    value, u = _load_efficiency_kernel(cs, v, n, temp, T, uncertainty=as_bool("uncertainty", uncertainty))
     return CurveValue(_shaped(value, shape), None if u is None else _shaped(u, shape), cs.efficiency_source(v))
 
 
@@ -713,7 +711,7 @@ def input_torque(size: int, ratio: int, output_torque, input_speed, ambient_temp
     >>> round(100 * input_torque(8, 100, 2.0, 0.0, 20.0, low_speed="conservative"), 2)  # at 500 r/min
     2.59
     """
-    choice("pessimistic", pessimistic, (True, False))
+    pessimistic = as_bool("pessimistic", pessimistic)
     cs, v, shape, (n, temp, T) = _prepare(size, ratio, input_speed, ambient_temperature, data_dir,
                                           low_speed=low_speed, output_torque=output_torque)
     loaded = T > 0

@@ -9,7 +9,7 @@ May import: the base modules and :mod:`csfmini.catalog`.
 
 from __future__ import annotations
 
-from .._validate import as_array
+from .._validate import as_array, as_bool
 from ..catalog.curves import Curve, CurveValue, curve_data, read_curve
 from ..catalog.series import SERIES
 from ..errors import CurveUnavailableError
@@ -34,6 +34,7 @@ def input_shaft_curve(size: int, *, data_dir=None, uncertainty: bool = False) ->
     >>> float(input_shaft_curve(14)(8.0))
     20.0
     """
+    uncertainty = as_bool("uncertainty", uncertainty)
     data = curve_data("input_shaft_load_1U", data_dir)
     d = data[data["size"] == size]
     if d.empty:
@@ -72,6 +73,7 @@ def input_shaft_allowable_radial_load(size: int, axial_load, *, return_uncertain
     """
     SERIES.check(size, SERIES.ratios.get(size, (None,))[0] if size in SERIES.ratios else size)
     Fa = as_array("axial_load", axial_load, "N", "nonnegative")
+    return_uncertainty = as_bool("return_uncertainty", return_uncertainty)
     value = input_shaft_curve(size, data_dir=data_dir)(Fa)
     if not return_uncertainty:
         return value

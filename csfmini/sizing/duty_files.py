@@ -18,7 +18,8 @@ from typing import Any, Iterable, Mapping
 import numpy as np
 import pandas as pd
 
-from ..errors import DutyCycleError
+from .._validate import as_bool
+from ..errors import DutyCycleError, InvalidInputError
 from .events import Momentary, Oscillation
 from .motion import MotionProfile
 from .phase_fields import CSV_ALIASES, CSV_EXTRA, OPTIONAL_FIELDS, PHASE_FIELDS, REQUIRED_FIELDS, first_index, number
@@ -370,9 +371,10 @@ class DutyFiles:
                 raise DutyCycleError(f"[motion]: shape must be text, e.g. 'trapezoid' or 's-curve', got {motion['shape']!r}")
             move["shape"] = motion["shape"]
         if "return_move" in motion:
-            if not isinstance(motion["return_move"], bool):
-                raise DutyCycleError(f"[motion]: return_move must be true or false, got {motion['return_move']!r}")
-            move["return_move"] = motion["return_move"]
+            try:
+                move["return_move"] = as_bool("[motion]: return_move", motion["return_move"])
+            except InvalidInputError as exc:
+                raise DutyCycleError(f"{source}: {exc} (TOML: true or false, unquoted)") from None
         try:
             profile = MotionProfile.point_to_point(math.radians(num("angle_deg", "degrees", "deg")),
                                                    num("move_time", "s", "s", "positive"), **move)

@@ -47,7 +47,7 @@ import pandas as pd
 
 from ..catalog.series import SERIES
 from ..formulas import efficiency as _efficiency
-from .._validate import as_array, guarded, in_range, relative_margin, result
+from .._validate import as_array, as_bool, guarded, in_range, relative_margin, result
 from ..catalog.tables import table
 from ..errors import InvalidInputError, OutOfRangeError
 from .motion import phase_peak_speed_kernel
@@ -340,7 +340,7 @@ def motor_torque_parts(size, ratio, gear_inertia, torque, speed, duration, accel
     eta = _validated_efficiency(efficiency)
     _check_variants(tuple(size.tolist()), tuple(ratio.tolist()))
     n_in, Tm, Tm_p, peak_speed, notes = _kernel(size, ratio, J, T, n, t, a, np.zeros(V), eta, ambient_temperature,
-                                                data_dir, bool(extrapolate_curves))
+                                                data_dir, as_bool("extrapolate_curves", extrapolate_curves))
     return {"gear_torque": Tm, "gear_torque_pessimistic": Tm_p, "input_acceleration": a[None, :] * ratio[:, None],
             "motor_speed": n_in, "peak_speed": peak_speed, "note": notes}
 
@@ -467,7 +467,7 @@ def motor_figures(size, ratio, gear_inertia, torque, speed, duration, accelerati
     eta = _validated_efficiency(efficiency)
     _check_variants(tuple(size.tolist()), tuple(ratio.tolist()))
     _, Tm, Tm_p, top, notes = _kernel(size, ratio, J, T, n, t, a, Jm, eta, ambient_temperature, data_dir,
-                                      bool(extrapolate_curves))
+                                      as_bool("extrapolate_curves", extrapolate_curves))
     if peak_speed is not None:
         typed = np.abs(_phase_array("peak_speed", peak_speed, "r/min"))
         if typed.shape != n.shape:
@@ -857,7 +857,7 @@ def motor_duty(size, ratio, gear_inertia, duty, motor_inertia=0.0, *, efficiency
     Jm = _variant_array("motor_inertia", motor_inertia, "kg*m^2", 1, "nonnegative")
     eta = _validated_efficiency(efficiency)
     n_in, Tm, Tm_p, peak_speed, notes = _kernel(np.array([size]), np.array([ratio]), J, T, n, t, a, Jm, eta,
-                                                ambient_temperature, data_dir, bool(extrapolate_curves))
+                                                ambient_temperature, data_dir, as_bool("extrapolate_curves", extrapolate_curves))
     typed = getattr(duty, "peak_speed", None)
     if typed is not None:  # a typed ramp's top speed (DutyCycle peak_speed): raises the top speed, never lowers it
         typed = np.abs(_phase_array("peak_speed", typed, "r/min"))

@@ -21,7 +21,7 @@ from typing import Any
 
 import numpy as np
 
-from .._validate import as_array, choice, in_range
+from .._validate import as_array, as_bool, choice, in_range
 from ..formulas.bearing import LOAD_FACTOR_RANGE
 from ..catalog.tables import table
 from ..errors import InvalidInputError
@@ -75,7 +75,8 @@ def static_safety_limit(*, impact: bool = False, oscillating: bool = False, high
     >>> static_safety_limit(), static_safety_limit(oscillating=True), static_safety_limit(impact=True)
     (1.5, 2.0, 3.0)
     """
-    return _list4()[(bool(impact), bool(oscillating), bool(high_accuracy))]
+    return _list4()[(as_bool("impact", impact), as_bool("oscillating", oscillating),
+                     as_bool("high_accuracy", high_accuracy))]
 
 
 @functools.cache
@@ -213,8 +214,7 @@ class SelectionOptions:
         in_range("load_factor", np.asarray(fw), "(list 3)", *LOAD_FACTOR_RANGE)
         s("load_factor", fw)
         s("static_safety", _optional("static_safety", self.static_safety, "1"))
-        if not isinstance(self.high_accuracy, (bool, np.bool_)):
-            raise InvalidInputError(f"high_accuracy must be True or False, got {self.high_accuracy!r}")
+        s("high_accuracy", as_bool("high_accuracy", self.high_accuracy))
         s("max_windup", _optional("max_windup", self.max_windup, "rad"))
         sf = _scalar("service_factor", self.service_factor, "1", "positive")
         if sf < 1.0:
@@ -239,8 +239,7 @@ class SelectionOptions:
         if self.motor is not None and self.motor_inertia not in (0.0, self.motor.inertia):
             raise InvalidInputError(f"motor_inertia {self.motor_inertia!r} kg·m² contradicts the motor's inertia "
                                     f"{self.motor.inertia!r} kg·m²: give the rotor inertia once (the Motor carries it)")
-        if not isinstance(self.extrapolate_curves, (bool, np.bool_)):
-            raise InvalidInputError(f"extrapolate_curves must be True or False, got {self.extrapolate_curves!r}")
+        s("extrapolate_curves", as_bool("extrapolate_curves", self.extrapolate_curves))
         s("load_inertia", _optional("load_inertia", self.load_inertia, "kg*m^2", "nonnegative"))
         s("min_natural_frequency", _optional("min_natural_frequency", self.min_natural_frequency, "Hz"))
         s("max_position_error", _optional("max_position_error", self.max_position_error, "rad"))

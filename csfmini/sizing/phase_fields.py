@@ -55,6 +55,8 @@ def not_a_number(where: str, field: str, value: Any, unit: str) -> DutyCycleErro
         why = " (a boolean is not a number)"
     elif isinstance(value, (str, bytes)):
         why = " (a string is not a number)"
+    elif isinstance(value, (complex, np.complexfloating)):
+        why = " (a complex number: csfmini never drops an imaginary part; pass .real if the real part is meant)"
     elif isinstance(value, numbers.Integral):  # an integer beyond the float range
         return DutyCycleError(f"{where}: {field} must be finite [{unit}], got an integer of {value.bit_length()} bits "
                               f"(beyond ±{FLOAT_MAX:.4g})")
@@ -105,7 +107,9 @@ def float_array(field: str, value: Any, label) -> np.ndarray:
     except InvalidInputError as exc:
         raise DutyCycleError(str(exc)) from None
     if isinstance(raw, (pd.Series, pd.Index)):
-        if pd.api.types.is_numeric_dtype(raw.dtype) and not pd.api.types.is_bool_dtype(raw.dtype):
+        if pd.api.types.is_complex_dtype(raw.dtype):  # to_numpy(dtype=float) would drop the imaginary part
+            raw = raw.to_numpy(dtype=object)
+        elif pd.api.types.is_numeric_dtype(raw.dtype) and not pd.api.types.is_bool_dtype(raw.dtype):
             raw = raw.to_numpy(dtype=float, na_value=np.nan)
         else:
             raw = raw.to_numpy(dtype=object)

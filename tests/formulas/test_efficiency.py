@@ -201,7 +201,7 @@ def test_low_speed_is_conservative_only_on_request():
     (lambda: eff.load_efficiency(9, 100, 1000.0, 20.0, 2.0), InvalidCodeError, "valid sizes: 5, 8, 11, 14"),
     (lambda: eff.input_torque(8, 80, 2.0, 1000.0, 20.0), InvalidCodeError, "valid ratios for size 8: 30, 50, 100"),
     (lambda: eff.input_torque(True, 100, 2.0, 1000.0, 20.0), InvalidCodeError, "size True"),
-    (lambda: eff.input_torque(8, 100, 2.0, 1000.0, 20.0, pessimistic="yes"), InvalidInputError, "pessimistic must be one of"),
+    (lambda: eff.input_torque(8, 100, 2.0, 1000.0, 20.0, pessimistic="yes"), InvalidInputError, "pessimistic must be True or False, got .yes."),
     (lambda: eff.power_loss(8, 100, 1.0, 0.0, 20.0), OutOfRangeError, "input_speed must be > 0"),
     (lambda: eff.input_power(8, 100, 1.0, 3600.0, 20.0), OutOfRangeError, r"must lie in \[500, 3500\], got 3600.0"),
     (lambda: eff.compensation_coefficient(0.05), OutOfRangeError, r"torque_ratio of .* must lie in \[0.1, 1\], got 0.05"),

@@ -110,7 +110,7 @@ def test_toml_motion_table(tmp_path):
     ("colour = 'red'\n", r"\[motion\] has unknown key\(s\) \['colour'\]; valid: angle_deg, move_time"),
     ("shape = 3\n", r"\[motion\]: shape must be text"),
     ("shape = 'square'\n", r"\[motion\]: .*shape"),
-    ("return_move = 1\n", r"\[motion\]: return_move must be true or false, got 1"),
+    ("return_move = 1\n", r"\[motion\]: return_move must be True or False, got 1"),
     ("accel_fraction = 0.8\n", r"\[motion\]: .*accel_fraction"),
     ("gravity = 'heavy'\n", r"\[motion\]: gravity must be a number \[N·m\], got 'heavy'"),
     ("[[phases]]\ntorque = 1\nspeed = 1\nduration = 1\n", r"give either \[\[phases\]\] or \[motion\], not both"),
