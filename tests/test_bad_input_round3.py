@@ -10,7 +10,9 @@ plain value must pass, so the test fails if the check refuses good data too.
 
 from __future__ import annotations
 
+import sys
 import tomllib
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pandas as pd
@@ -20,6 +22,7 @@ import csfmini
 from csfmini import DutyCycle, Motor, SelectionOptions, units
 from csfmini.errors import InvalidInputError, MaskedDutyCycleError, MaskedInputError
 from csfmini.formulas import efficiency, input_shaft
+from csfmini.sizing import motor
 
 # (public function, valid keyword arguments, the numeric arguments to replace)
 CALLS = [
@@ -257,3 +260,62 @@ def test_toml_return_move_must_be_a_toml_boolean(text):
     ok = DutyCycle.from_dict(tomllib.loads(doc.replace(f"return_move = {text}", "return_move = false")))
     back = DutyCycle.from_dict(tomllib.loads(doc.replace(f"return_move = {text}", "return_move = true")))
     assert back.n_phases > ok.n_phases
+
+
+# -- class 4 of the issue: the motor's curve cache under threads ----------------------------------------
+def _curve_folders(tmp_path, n: int) -> list:
+    """``n`` user curve folders, each a distinct curve set (a comment line makes each file's hash differ)."""
+    lines = (csfmini.data_dir() / "curves" / "efficiency_compensation.csv").read_text(encoding="utf-8").splitlines(True)
+    folders = []
+    for k in range(n):
+        d = tmp_path / f"curves{k}"
+        d.mkdir()
+        (d / "efficiency_compensation.csv").write_text(lines[0] + f"# copy {k}\n" + "".join(lines[1:]), encoding="utf-8")
+        folders.append(d)
+    return folders
+
+
+def _figures(folder):
+    """Two phases within the curves (input 3000 and 2000 r/min): finite figures."""
+    out = csfmini.motor_figures(8, 100, 3e-7, [1.0, 0.5], [30.0, 20.0], [0.1, 0.4], [0.0, 0.0], data_dir=folder)
+    assert np.isfinite(out["rms_torque_pessimistic"]).all()
+    return out
+
+
+def test_curve_cache_eviction_between_lookups(tmp_path, monkeypatch):
+    """The race, made deterministic: while one call is between reading its curve set's entry and
+    reading the set's variant rows, other calls fill the cache with more than 8 sets (as other
+    threads did). It used to look the entry up again and raise ``KeyError: <id>``."""
+    folders = _curve_folders(tmp_path, 12)
+    expected = _figures(folders[0])["rms_torque"]
+    real = motor.in_range
+    busy = []
+
+    def other_threads_meanwhile(*args, **kwargs):
+        if not busy:
+            busy.append(True)
+            for f in folders[1:]:
+                _figures(f)
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(motor, "in_range", other_threads_meanwhile)
+    motor._CURVES.clear()
+    np.testing.assert_array_equal(_figures(folders[0])["rms_torque"], expected)
+    assert busy and len(motor._CURVES) <= motor._CURVES_KEPT
+
+
+def test_curve_cache_threads(tmp_path):
+    """12 curve sets (> the 8 kept) used from 8 threads, 400 calls: every result equals the one
+    computed alone (it once failed 4 in 3,000 calls with KeyError)."""
+    folders = _curve_folders(tmp_path, 12)
+    alone = [_figures(f)["rms_torque_pessimistic"].tolist() for f in folders]
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(1e-6)  # switch threads as often as possible: the window is a few bytecodes
+    try:
+        with ThreadPoolExecutor(8) as pool:
+            got = list(pool.map(lambda k: (k % 12, _figures(folders[k % 12])["rms_torque_pessimistic"].tolist()),
+                                range(400)))
+    finally:
+        sys.setswitchinterval(old)
+    assert all(value == alone[k] for k, value in got)
+    assert len(motor._CURVES) <= motor._CURVES_KEPT

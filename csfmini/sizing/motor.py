@@ -38,8 +38,10 @@ cycle, rms 0.013142·√0.2; the top speed is (30 + 62.83·0.1/2 / (2π/60))·10
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass, field
+import threading
+from collections import OrderedDict
 from collections.abc import Mapping
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -129,32 +131,48 @@ def _variant_array(name: str, value, unit: str, V: int, sign: str = "any") -> np
     return np.broadcast_to(arr, (V,))
 
 
-_CURVES: dict = {}
+#: the curve sets' derived data (ranges, Ke's lowest α, the variant rows), the most recently used
+#: ``_CURVES_KEPT`` sets; each entry holds its curve set, so the id it is keyed by is not reused while
+#: the entry lives. Threads share it under ``_CURVES_LOCK``; a caller keeps the entry it got (never
+#: looks it up again: another thread may evict it in between).
+_CURVES: OrderedDict = OrderedDict()
+_CURVES_LOCK = threading.Lock()
+_CURVES_KEPT = 8
 
 
-def _curves(data_dir):
-    """The curve set, its ranges and Ke's lowest α, worked out once per curve set (the set is
-    rebuilt by the efficiency module when a file changes)."""
+def _curves(data_dir) -> tuple:
+    """The curve set's entry ``(curve set, its ranges, Ke's lowest α, variant rows)``, worked out
+    once per curve set (the set is rebuilt by the efficiency module when a file changes)."""
     cs = _efficiency.curve_set(data_dir)
-    hit = _CURVES.get(id(cs))
-    if hit is None or hit[0] is not cs:
-        if len(_CURVES) > 8:
-            _CURVES.clear()
-        hit = _CURVES[id(cs)] = (cs, _efficiency.curve_ranges(data_dir), float(cs.ke.domain[0]), {})
-    return hit[:3]
+    with _CURVES_LOCK:
+        hit = _CURVES.get(id(cs))
+        if hit is not None and hit[0] is cs:
+            _CURVES.move_to_end(id(cs))
+            return hit
+    entry = (cs, _efficiency.curve_ranges(data_dir), float(cs.ke.domain[0]), {})
+    with _CURVES_LOCK:
+        hit = _CURVES.get(id(cs))
+        if hit is not None and hit[0] is cs:  # another thread was first: share its entry
+            return hit
+        _CURVES[id(cs)] = entry
+        while len(_CURVES) > _CURVES_KEPT:
+            _CURVES.popitem(last=False)
+    return entry
 
 
-def _variant_rows(cs, size: tuple, ratio: tuple) -> tuple[np.ndarray, np.ndarray]:
+def _variant_rows(entry: tuple, size: tuple, ratio: tuple) -> tuple[np.ndarray, np.ndarray]:
     """The curve set's rows of the distinct (size, ratio) pairs, and each variant's index into them
-    (the models of a pair share their curves, so each pair is evaluated once)."""
-    rows = _CURVES[id(cs)][3]
+    (the models of a pair share their curves, so each pair is evaluated once). ``entry`` is the
+    curve set's entry from :func:`_curves`, kept by the caller."""
+    cs, rows = entry[0], entry[3]
     key = (size, ratio)
-    if key not in rows:
+    hit = rows.get(key)
+    if hit is None:
         pairs = list(dict.fromkeys(zip(size, ratio)))
         where = {p: i for i, p in enumerate(pairs)}
-        rows[key] = (np.array([cs.variant(int(s), int(r)) for s, r in pairs]),
-                     np.array([where[p] for p in zip(size, ratio)]))
-    return rows[key]
+        hit = (np.array([cs.variant(int(s), int(r)) for s, r in pairs]), np.array([where[p] for p in zip(size, ratio)]))
+        rows[key] = hit  # two threads may both compute it: the same arrays, one kept
+    return hit
 
 
 def _motor_input_torque_band(cs, v, T, n, temp, light):
@@ -206,10 +224,11 @@ def _gear_input_torque(size, ratio, torque, input_speed, duration, efficiency, a
             out = np.broadcast_to(T[None, :] / (R * efficiency), (V, P))
         _finite("gear input torque |T| / (R·η)", out)
         return out, out, [f"fixed efficiency {efficiency:g}, no no-load running torque"] * V
-    cs, ranges, a_min = _curves(data_dir)
+    entry = _curves(data_dir)
+    cs, ranges, a_min, _ = entry
     lo, hi = ranges["input_speed"]
     temp = float(in_range("ambient_temperature", np.asarray(temp), "°C", *ranges["ambient_temperature"]))
-    v, inverse = _variant_rows(cs, tuple(size.tolist()), tuple(ratio.tolist()))
+    v, inverse = _variant_rows(entry, tuple(size.tolist()), tuple(ratio.tolist()))
     first = np.unique(inverse, return_index=True)[1]  # one variant per pair
     U = len(v)
     floor = a_min * cs.rated_torque.take(v)[:, None]
