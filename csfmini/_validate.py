@@ -29,11 +29,17 @@ def _describe_bad(arr: np.ndarray, bad: np.ndarray) -> str:
     return f"{float(arr[index])!r} at index {where}"
 
 
+#: [°C] absolute zero: a temperature [°C] must lie above it (0 K and below are refused)
+ABSOLUTE_ZERO = -273.15
+
+
 def as_array(name: str, value: Any, unit: str, sign: str = "any") -> np.ndarray:
     """Return ``value`` as a float64 array, checked to be finite and of the given sign.
 
     ``unit`` is the SI unit the caller works in (a pint quantity is converted to it and stripped);
-    ``sign`` is ``"any"``, ``"nonnegative"`` or ``"positive"``. Masked arrays and missing values
+    ``sign`` is ``"any"``, ``"nonnegative"`` or ``"positive"``. A temperature (``unit`` ``"degC"``)
+    must lie above absolute zero (:data:`ABSOLUTE_ZERO`, -273.15 °C: ``Q(0, "K")`` is refused).
+    Bytes (``bytes``, ``bytearray``, ``memoryview``) are not numbers. Masked arrays and missing values
     (``numpy.ma.masked``, ``pd.NA`` in a nullable pandas column) are refused by name
     (:class:`~csfmini.errors.MaskedInputError`): a mask is not data, and dropping it would compute
     the masked-out values as if they were.
@@ -54,6 +60,11 @@ def as_array(name: str, value: Any, unit: str, sign: str = "any") -> np.ndarray:
         raise InvalidInputError(
             f"{name} must be finite [{unit}], got {_describe_bad(arr, ~finite)}"
         )
+    if unit == "degC":
+        cold = arr <= ABSOLUTE_ZERO
+        if cold.any():
+            raise OutOfRangeError(f"{name} must be above absolute zero, > {ABSOLUTE_ZERO:g} °C [°C], got "
+                                  f"{_describe_bad(arr, cold)}")
     if sign != "any":
         bad = arr < 0 if sign == "nonnegative" else arr <= 0
         if bad.any():
@@ -64,6 +75,22 @@ def as_array(name: str, value: Any, unit: str, sign: str = "any") -> np.ndarray:
 
 
 _NOT_NUMBERS = (str, bytes, bool, np.bool_, complex, np.complexfloating, type(None))
+
+
+def as_temperature(name: str, value: Any) -> float:
+    """One temperature [°C], finite and above absolute zero (a pint quantity in K or °F is converted).
+
+    >>> as_temperature("ambient_temperature", 25)
+    25.0
+    >>> as_temperature("ambient_temperature", -300.0)
+    Traceback (most recent call last):
+    ...
+    csfmini.errors.OutOfRangeError: ambient_temperature must be above absolute zero, > -273.15 °C [°C], got -300.0
+    """
+    arr = as_array(name, value, "degC")
+    if arr.ndim != 0:
+        raise InvalidInputError(f"{name} must be one number [°C], got an array of shape {arr.shape}")
+    return float(arr)
 
 
 def as_bool(name: str, value: Any) -> bool:
@@ -96,6 +123,9 @@ def _numbers(name: str, value: Any, raw: Any, unit: str) -> np.ndarray:
     of floats, which numpy would cast to 1.0), complex numbers, None, and integers too large for
     a float."""
     bad = InvalidInputError(f"{name} must be a number or an array of numbers [{unit}], got {show_value(value, 200)}")
+    if isinstance(raw, (bytes, bytearray, memoryview)):  # numpy reads bytearray(b"12") as the byte values 49, 50
+        raise InvalidInputError(f"{name} must be a number or an array of numbers [{unit}], got {show_value(value, 200)} "
+                                "(bytes are not numbers)")
     try:
         probe = np.asarray(raw)
     except (TypeError, ValueError, OverflowError):

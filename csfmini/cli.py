@@ -15,6 +15,11 @@ motor CSV), which chooses the gear and the motor together. The file is read into
 
 Exit status: 0 when a candidate passes, 1 when none does, 2 on bad input (with a message on
 standard error, never a traceback).
+
+Standard error holds one line on an error (``csfmini: error: ...``), and nothing else: a
+warning raised while computing (a numpy RuntimeWarning, a :class:`csfmini.FrettingWarning`) is
+not printed as Python prints warnings (two lines, with a source line) but, when the run succeeds,
+as one ``csfmini: note: ...`` line per distinct warning after the output.
 """
 
 from __future__ import annotations
@@ -24,6 +29,7 @@ import dataclasses
 import json
 import os
 import sys
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -358,6 +364,11 @@ def _digitize(args: argparse.Namespace) -> int:
         print(f"csfmini: error: csfmini digitize is not available: {_DIGITIZE_MISSING} "
               "(install the digitize extra: pip install 'csfmini[digitize]')", file=sys.stderr)
         return 2
+    out = getattr(args, "out", None)
+    if out is not None and Path(out).exists() and not Path(out).is_dir():
+        print(f"csfmini: error: --out {str(out)!r} is a file, not a folder; give a folder (new or empty, or "
+              "--force) for the curve CSVs", file=sys.stderr)
+        return 2
     status = digitize_map.run(args)
     return 0 if status is None else int(status)
 
@@ -383,14 +394,40 @@ def main(argv: list[str] | None = None) -> int:
     int
     """
     args = _parser().parse_args(argv)
-    try:
-        if args.command == "verify":
-            return _verify(args)
-        return _select(args) if args.command == "select" else _digitize(args)
-    except INPUT_ERRORS as exc:
-        message = str(exc.args[0]) if isinstance(exc, KeyError) and exc.args else str(exc)
-        print(f"csfmini: error: {message or type(exc).__name__}", file=sys.stderr)
-        return 2
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        try:
+            if args.command == "verify":
+                status = _verify(args)
+            else:
+                status = _select(args) if args.command == "select" else _digitize(args)
+        except INPUT_ERRORS as exc:
+            message = str(exc.args[0]) if isinstance(exc, KeyError) and exc.args else str(exc)
+            print(f"csfmini: error: {_one_line(message) or type(exc).__name__}", file=sys.stderr)
+            return 2  # the error line alone: a warning on the way to it says no more
+    for note in _notes(caught):
+        print(f"csfmini: note: {note}", file=sys.stderr)
+    return status
+
+
+def _one_line(text: str) -> str:
+    return " ".join(str(text).split())
+
+
+def _notes(caught) -> list[str]:
+    """One line per distinct warning caught during a run: numpy's RuntimeWarnings say the inputs
+    reach the limits of double precision."""
+    notes = []
+    for w in caught:
+        text = _one_line(w.message)
+        if issubclass(w.category, RuntimeWarning):
+            text = (f"a numerical warning while computing ({text}): some inputs are too large or too small for "
+                    "double precision; check their magnitudes")
+        elif not issubclass(w.category, UserWarning):
+            text = f"{w.category.__name__}: {text}"
+        if text not in notes:
+            notes.append(text)
+    return notes
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -319,3 +319,100 @@ def test_curve_cache_threads(tmp_path):
         sys.setswitchinterval(old)
     assert all(value == alone[k] for k, value in got)
     assert len(motor._CURVES) <= motor._CURVES_KEPT
+
+
+# -- classes 6 and 7 of the issue: exception types and validation gaps ------------------------------------
+@pytest.mark.parametrize("data_dir", ["x" * 5000, "/tmp/" + "y" * 300])
+def test_long_data_dir_names_the_argument(data_dir):
+    """A 5000-character data_dir raised a bare OSError (File name too long) naming nothing; the
+    message now names data_dir, shortened, and its length."""
+    with pytest.raises(csfmini.CurveDataError, match=r"^data_dir '.{100,130}\.\.\. \(\d+ characters\)' cannot be a folder"):
+        csfmini.motor_figures(8, 100, 3e-7, [1.0], [30.0], [0.1], [0.0], data_dir=data_dir)
+
+
+Q = units.registry().Quantity
+COLD = [-300.0, -273.15, Q(0.0, "K"), Q(-500.0, "degF")]
+
+
+@pytest.mark.parametrize("temperature", COLD, ids=["-300C", "-273.15C", "0K", "-500F"])
+@pytest.mark.parametrize("call", [
+    lambda t: SelectionOptions(ambient_temperature=t),
+    lambda t: csfmini.motor_figures(8, 100, 3e-7, [1.0], [30.0], [0.1], [0.0], efficiency=0.8, ambient_temperature=t),
+    lambda t: efficiency.efficiency_at_rated_torque(8, 100, 1000.0, t),
+    lambda t: csfmini.Axis(DutyCycle([1.0], [30.0], [1.0]), ambient_temperature=t),
+], ids=["options", "motor_figures_fixed_efficiency", "efficiency", "axis"])
+def test_temperatures_below_absolute_zero_refused(call, temperature):
+    """−300 °C and 0 K were accepted (with a fixed efficiency the temperature is not used, but it
+    is checked). Absolute zero, −273.15 °C, is refused too: no ambient is that cold."""
+    with pytest.raises(csfmini.OutOfRangeError, match=r"ambient_temperature must be above absolute zero, > -273.15 °C"):
+        call(temperature)
+
+
+def test_temperature_just_above_absolute_zero_passes_the_shared_check():
+    """The shared check's bound is absolute zero; the curves' own range (-10 to 40 °C) still applies."""
+    assert SelectionOptions(ambient_temperature=-273.14).ambient_temperature == -273.14
+    assert SelectionOptions(ambient_temperature=Q(293.15, "K")).ambient_temperature == pytest.approx(20.0, abs=1e-12)
+    with pytest.raises(csfmini.OutOfRangeError, match=r"must lie in \[-10, 40\]"):
+        efficiency.efficiency_at_rated_torque(8, 100, 1000.0, -100.0)
+
+
+class _MotorLike:
+    def __init__(self, **ratings):
+        self.__dict__.update(dict(rated_torque=0.1, peak_torque=0.3, max_speed=5000.0, inertia=1e-6), **ratings)
+
+
+@pytest.mark.parametrize("rating, value, message", [
+    ("rated_torque", float("nan"), r"motor.rated_torque must be finite \[N\*m\], got nan"),
+    ("peak_torque", "0.3", r"motor.peak_torque must be a number"),
+    ("max_speed", -1.0, r"motor.max_speed must be > 0 \[r/min\], got -1.0"),
+    ("inertia", None, r"motor.inertia must be a number"),
+    ("peak_torque", 0.05, r"motor.peak_torque must be >= its rated_torque \(0.1 N·m\), got 0.05 N·m"),
+])
+def test_motor_like_objects_with_bad_ratings_refused(rating, value, message):
+    """A motor-like object (the options accept any object with a Motor's ratings) with a NaN or a
+    text rating was accepted and made the motor checks NaN."""
+    with pytest.raises(InvalidInputError, match=message):
+        SelectionOptions(motor=_MotorLike(**{rating: value}))
+    assert SelectionOptions(motor=_MotorLike()).motor.max_speed == 5000.0
+
+
+@pytest.mark.parametrize("factor", [1e300, 10.5, float("inf")])
+def test_service_factor_bounded(factor):
+    """service_factor=1e300 was accepted and overflowed the scaled torques (a RuntimeWarning, then
+    a misleading error); the documented bound is SERVICE_FACTOR_MAX = 10."""
+    with pytest.raises(InvalidInputError, match="service_factor must be"):
+        SelectionOptions(service_factor=factor)
+    assert SelectionOptions(service_factor=csfmini.sizing.options.SERVICE_FACTOR_MAX).service_factor == 10.0
+
+
+@pytest.mark.parametrize("value", [bytearray(b"12"), b"12", memoryview(b"12")], ids=["bytearray", "bytes", "memoryview"])
+def test_bytes_are_not_numbers(value):
+    """bytearray(b"12") was read as the numbers 49 and 50 (its byte values)."""
+    with pytest.raises(InvalidInputError, match=r"^static_rating must be a number or an array of numbers"):
+        csfmini.static_safety_factor(value, 100.0)
+    with pytest.raises(InvalidInputError, match=r"^torque must be a number"):
+        units.to_inlb(value)
+    with pytest.raises(csfmini.DutyCycleError, match=r"torque must be"):
+        DutyCycle(value, [1.0, 1.0], [1.0, 1.0])
+
+
+def test_toml_byte_order_mark(tmp_path):
+    """A leading UTF-8 BOM gave "Invalid statement (at line 1, column 1)"."""
+    path = tmp_path / "bom.toml"
+    path.write_bytes(b"\xef\xbb\xbf[[phases]]\ntorque = 2.0\nspeed = 30\nduration = 1.0\n")
+    assert DutyCycle.from_toml(path).torque.tolist() == [2.0]
+
+
+def test_csv_row_after_a_quoted_newline_is_named_at_its_line(tmp_path):
+    """Line 1 header, lines 2-3 one row (its name holds a line break), line 4 the bad cell: it was
+    reported at line 3."""
+    path = tmp_path / "q.csv"
+    path.write_text('name,torque_Nm,speed_rpm,duration_s\n"two\nlines",1,10,1\n# a comment\n\nc,x,10,1\n', encoding="utf-8")
+    with pytest.raises(csfmini.DutyCycleError, match=r"line 6: column torque_Nm must be a number, got 'x'"):
+        DutyCycle.from_csv(path)
+    path.write_text('name,torque_Nm,speed_rpm,duration_s\n"a\nb",1,10,1\nc,1,10,-1\n', encoding="utf-8")
+    with pytest.raises(csfmini.DutyCycleError, match=r"line 4: phase 2 \('c'\): duration must be >= 0"):
+        DutyCycle.from_csv(path)
+    path.write_text('name,torque_Nm,speed_rpm,duration_s\n"a\nb",1,10,1\nc,1,10,1,5\n', encoding="utf-8")
+    with pytest.raises(csfmini.DutyCycleError, match=r"line 4 has 5 values but the header has 4 columns"):
+        DutyCycle.from_csv(path)

@@ -10,6 +10,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -316,3 +317,55 @@ def test_the_examples_run_as_documented(path, capsys, monkeypatch):
     for run in runs:
         assert main(["select", *shlex.split(run["args"])]) == int(run["status"]), run["args"]
         assert capsys.readouterr().out.splitlines()[-1].startswith(run["verdict"].strip()), run["args"]
+
+
+# -- issue 19: the BOM, --out FILE, one line on standard error ------------------------------------------
+def test_toml_with_a_byte_order_mark(tmp_path, capsys):
+    """A UTF-8 BOM (Windows editors write one) gave "Invalid statement (at line 1, column 1)"."""
+    (tmp_path / "bom.toml").write_bytes(b"\xef\xbb\xbf" + TOML.encode("utf-8"))
+    (tmp_path / "plain.toml").write_text(TOML, encoding="utf-8")
+    assert main(["select", str(tmp_path / "bom.toml"), "--format", "csv"]) == 0
+    with_bom = capsys.readouterr()
+    assert main(["select", str(tmp_path / "plain.toml"), "--format", "csv"]) == 0
+    assert with_bom.out == capsys.readouterr().out and with_bom.err == ""
+
+
+def test_digitize_out_that_is_a_file(tmp_path, monkeypatch, capsys):
+    """``--out FILE`` said "the output folder exists and is not empty"; it is a file, not a folder."""
+    (tmp_path / "afile").write_text("x")
+    monkeypatch.setattr(cli.digitize_map, "run", lambda args: pytest.fail("the mapping must not be read"))
+    assert main(["digitize", str(tmp_path / "map.toml"), "--out", str(tmp_path / "afile")]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "is a file, not a folder" in err and "not empty" not in err
+
+
+def test_runtime_warnings_become_one_note_line(files, monkeypatch, capsys):
+    """A numpy RuntimeWarning raised while selecting printed two lines of Python's warning format
+    (file:line and the source line) on standard error; now it is one ``csfmini: note:`` line after
+    the output, and none at all beside an error line."""
+    real = cli.read_duty_file
+
+    def noisy(*args, **kwargs):
+        np.float64(1e308) * np.float64(10.0)  # overflow encountered in scalar multiply
+        np.float64(1e308) * np.float64(10.0)  # the same warning again: one note
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(cli, "read_duty_file", noisy)
+    assert main(["select", str(files / "d.csv"), "--format", "csv"]) == 0
+    err = capsys.readouterr().err.splitlines()
+    assert err == ["csfmini: note: a numerical warning while computing (overflow encountered in scalar multiply): some "
+                   "inputs are too large or too small for double precision; check their magnitudes"]
+    assert main(["select", str(files / "bad.csv")]) == 2
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith("csfmini: error: duty cycle CSV") and "duration must be >= 0" in err[0]
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["--service-factor", "1e300"], "service_factor must be >= 1 and <= 10"),
+    (["--temperature", "-300"], "ambient_temperature must be above absolute zero, > -273.15 °C"),
+    (["--temperature", "-273.15"], "ambient_temperature must be above absolute zero"),
+])
+def test_bad_options_round3_exit_2(files, capsys, argv, message):
+    assert main(["select", str(files / "d.csv"), *argv]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and message in err

@@ -276,12 +276,18 @@ def curve_dir(data_dir=None) -> Path:
     try:
         folder = Path(value)
     except TypeError:
-        raise InvalidInputError(f"{label} must be a path to a folder, got {value!r}") from None
-    if not folder.is_dir():
-        what = "is a file, not a folder" if folder.exists() else "does not exist"
-        files = ", ".join(f"{n}.csv" for n in CURVE_NAMES)
-        fix = "or None for the shipped data" if label == "data_dir" else "or unset CSFMINI_DATA for the shipped data"
-        raise CurveDataError(f"{label} {str(value)!r} {what}; give a folder of curve CSV files ({files}), {fix}")
+        raise InvalidInputError(f"{label} must be a path to a folder, got {value!r:.200}") from None
+    shown = str(value) if len(str(value)) <= 200 else f"{str(value)[:120]}... ({len(str(value))} characters)"
+    files = ", ".join(f"{n}.csv" for n in CURVE_NAMES)
+    fix = "or None for the shipped data" if label == "data_dir" else "or unset CSFMINI_DATA for the shipped data"
+    try:
+        is_dir, exists = folder.is_dir(), folder.exists()
+    except OSError as exc:  # a name too long for the file system, a loop of links
+        raise CurveDataError(f"{label} {shown!r} cannot be a folder ({exc.strerror or exc}); give a folder of curve "
+                             f"CSV files ({files}), {fix}") from None
+    if not is_dir:
+        what = "is a file, not a folder" if exists else "does not exist"
+        raise CurveDataError(f"{label} {shown!r} {what}; give a folder of curve CSV files ({files}), {fix}")
     return folder
 
 

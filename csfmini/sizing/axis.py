@@ -37,7 +37,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from .._validate import as_array
+from .._validate import as_array, as_temperature
 from ..errors import DutyCycleError, InvalidInputError
 from .duty import DutyCycle
 from .motion import MotionProfile
@@ -156,10 +156,7 @@ class Axis:
                 raise InvalidInputError(f"load_inertia must be one number [kg·m²], got shape {J.shape}")
             s("load_inertia", float(J))
         if self.ambient_temperature is not None:
-            temp = as_array("ambient_temperature", self.ambient_temperature, "degC")
-            if temp.ndim:
-                raise InvalidInputError(f"ambient_temperature must be one number [°C], got shape {temp.shape}")
-            s("ambient_temperature", float(temp))
+            s("ambient_temperature", as_temperature("ambient_temperature", self.ambient_temperature))
         if self.motor is not None and not isinstance(self.motor, Motor):
             raise InvalidInputError(f"motor must be a csfmini.Motor, got {type(self.motor).__name__}")
         if self.motors is not None:

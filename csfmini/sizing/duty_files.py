@@ -259,6 +259,10 @@ class DutyFiles:
                                     dtype={"name": object, "kind": object})
         except pd.errors.ParserWarning:
             raise DutyCycleError(f"{label}: {long_row(path)}") from None
+        except pd.errors.ParserError as exc:
+            if "Expected" in str(exc) and " fields in line " in str(exc):  # pandas counts records, not lines
+                raise DutyCycleError(f"{label}: {long_row(path)}") from None
+            raise DutyCycleError(f"cannot read {label}: {exc}".strip()) from None
         except (OSError, UnicodeDecodeError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
             raise DutyCycleError(f"cannot read {label}: {exc}".strip()) from None
         numeric = [c for c in frame.columns if str(c) in CSV_ALIASES or str(c) in PHASE_FIELDS
@@ -421,7 +425,7 @@ def read_toml(path: str | Path) -> dict:
     """Parse a TOML file; every failure (unreadable, bad syntax, too deep, huge numbers) is a DutyCycleError."""
     label = f"duty cycle TOML {str(path)!r}"
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        text = Path(path).read_text(encoding="utf-8-sig")  # a leading byte-order mark (Windows editors) is no statement
     except (OSError, UnicodeDecodeError) as exc:
         raise DutyCycleError(f"cannot read {label}: {exc}") from None
     try:
@@ -432,10 +436,41 @@ def read_toml(path: str | Path) -> dict:
         raise DutyCycleError(f"cannot read {label}: {exc}") from None
 
 
+def _records(path) -> list[tuple[int, str]]:
+    """The CSV's records (header and data rows) as (physical line where the record starts, its text
+    without comments), as pandas reads them: blank lines and ``#`` comments skipped, a quoted field
+    running over a line break kept in its record. Read only on an error."""
+    records: list[tuple[int, str]] = []
+    quoted, start, parts = False, 0, []
+    with open(path, newline="", encoding="utf-8-sig", errors="replace") as f:
+        for k, line in enumerate(f, 1):
+            continued = quoted
+            cut = len(line)
+            for j, ch in enumerate(line):
+                if ch == '"':
+                    quoted = not quoted
+                elif ch == "#" and not quoted:
+                    cut = j
+                    break
+            text = line[:cut]
+            if continued:
+                parts.append(text)
+            elif text.strip():
+                start, parts = k, [text]
+            else:
+                continue
+            if not quoted:
+                records.append((start, "".join(parts).rstrip("\r\n")))
+                parts = []
+    if parts:
+        records.append((start, "".join(parts)))
+    return records
+
+
 def data_lines(path) -> list[int]:
-    """Physical line numbers of the CSV's header and data rows (comments and blank lines skipped)."""
-    with open(path, newline="", encoding="utf-8", errors="replace") as f:
-        return [k for k, line in enumerate(f, 1) if line.split("#", 1)[0].strip()]
+    """Physical line numbers where the CSV's header and data rows start (comments and blank lines
+    skipped; a row after a quoted line break is counted at its own line)."""
+    return [k for k, _ in _records(path)]
 
 
 def data_line(path, row: int) -> int:
@@ -446,12 +481,10 @@ def data_line(path, row: int) -> int:
 
 def long_row(path) -> str:
     """Describe the first row with more values than the header (pandas only warns of it)."""
-    with open(path, newline="", encoding="utf-8", errors="replace") as f:
-        lines = f.readlines()
-    rows = [(k, line) for k, line in enumerate(lines, 1) if line.split("#", 1)[0].strip()]
-    header = next(csv.reader([rows[0][1].split("#", 1)[0]]))
-    for k, line in rows[1:]:
-        fields = next(csv.reader([line.split("#", 1)[0]]))
+    rows = _records(path)
+    header = next(csv.reader([rows[0][1]]))
+    for k, text in rows[1:]:
+        fields = next(csv.reader([text]))
         if len(fields) > len(header):
             return (f"line {k} has {len(fields)} values but the header has {len(header)} columns "
                     f"({', '.join(header)}); remove the extra value")

@@ -49,7 +49,7 @@ import pandas as pd
 
 from ..catalog.series import SERIES
 from ..formulas import efficiency as _efficiency
-from .._validate import as_array, as_bool, guarded, in_range, relative_margin, result
+from .._validate import as_array, as_bool, as_temperature, guarded, in_range, relative_margin, result
 from ..catalog.tables import table
 from ..errors import InvalidInputError, OutOfRangeError
 from .motion import phase_peak_speed_kernel
@@ -194,11 +194,9 @@ def _motor_input_torque_band(cs, v, T, n, temp, light):
 
 
 def _temperature(ambient_temperature) -> float:
-    """The ambient temperature, one finite number [°C] (checked even when a fixed efficiency leaves it unused)."""
-    temp = as_array("ambient_temperature", ambient_temperature, "degC")
-    if temp.ndim != 0:
-        raise InvalidInputError(f"ambient_temperature must be one number [°C], got an array of shape {temp.shape}")
-    return float(temp)
+    """The ambient temperature, one finite number [°C] above absolute zero (checked even when a fixed
+    efficiency leaves it unused)."""
+    return as_temperature("ambient_temperature", ambient_temperature)
 
 
 #: the extension above the curves' top input speed widens the no-load part of the band by this factor

@@ -21,14 +21,15 @@ from typing import Any
 
 import numpy as np
 
-from .._validate import as_array, as_bool, choice, in_range
+from .._validate import as_array, as_bool, as_temperature, choice, in_range
 from ..formulas.bearing import LOAD_FACTOR_RANGE
 from ..catalog.tables import table
-from ..errors import InvalidInputError
+from ..errors import InvalidInputError, OutOfRangeError
 from ..formulas.life import rated_life as _rated
 from ..catalog.variants import MODELS
 
-__all__ = ["SelectionOptions", "LIFE_BASES", "REFERENCE_TEMPERATURE", "static_safety_limit"]
+__all__ = ["SelectionOptions", "LIFE_BASES", "REFERENCE_TEMPERATURE", "SERVICE_FACTOR_MAX", "static_safety_limit",
+           "check_motor_ratings"]
 
 LIFE_BASES = ("L10", "L50")
 #: [°C] the catalog's measurement temperature (the efficiency example, line 547; starting and
@@ -36,6 +37,14 @@ LIFE_BASES = ("L10", "L50")
 #: curves outside a selection (:func:`csfmini.motor_duty`, :meth:`csfmini.Gear.motor_duty`). A
 #: selection has none by default (``SelectionOptions.ambient_temperature`` None: not computed).
 REFERENCE_TEMPERATURE = 20.0
+#: [–] the largest service factor accepted. The service factors of gearing practice lie between 1
+#: and about 3 (shock loads); 10 leaves room for a what-if study. A larger factor is a mistake (a
+#: percentage typed as a factor, a unit slip) and, at 1e300, makes the scaled torques overflow.
+SERVICE_FACTOR_MAX = 10.0
+#: the ratings a motor (a :class:`csfmini.Motor` or an object with these attributes) must carry:
+#: (attribute, unit, sign)
+MOTOR_RATINGS = (("rated_torque", "N*m", "positive"), ("peak_torque", "N*m", "positive"),
+                 ("max_speed", "r/min", "positive"), ("inertia", "kg*m^2", "nonnegative"))
 
 
 def _scalar(name: str, value: Any, unit: str, sign: str) -> float:
@@ -47,6 +56,44 @@ def _scalar(name: str, value: Any, unit: str, sign: str) -> float:
 
 def _optional(name: str, value: Any, unit: str, sign: str = "positive") -> float | None:
     return None if value is None else _scalar(name, value, unit, sign)
+
+
+def check_motor_ratings(motor: Any, name: str = "motor") -> Any:
+    """Check a motor's ratings when it enters: each of :data:`MOTOR_RATINGS` one finite number of its
+    sign, and the peak torque >= the rated torque. A motor-like object (any object with these
+    attributes) with a NaN or text rating is refused by name, as :class:`csfmini.Motor` refuses it.
+
+    Parameters
+    ----------
+    motor : Motor or object
+        The motor.
+    name : str, optional
+        The argument's name, for the messages.
+
+    Returns
+    -------
+    object
+        ``motor``, unchanged.
+
+    Examples
+    --------
+    >>> class M: rated_torque, peak_torque, max_speed, inertia = float("nan"), 0.3, 5000.0, 1e-6
+    >>> check_motor_ratings(M())
+    Traceback (most recent call last):
+    ...
+    csfmini.errors.InvalidInputError: motor.rated_torque must be finite [N*m], got nan
+    """
+    missing = [a for a, _, _ in MOTOR_RATINGS if not hasattr(motor, a)]
+    if missing:
+        raise InvalidInputError(f"{name} must be a csfmini.Motor (or carry {', '.join(a for a, _, _ in MOTOR_RATINGS)}), "
+                                f"got {type(motor).__name__} without {', '.join(missing)}")
+    values = {}
+    for attr, unit, sign in MOTOR_RATINGS:
+        values[attr] = _scalar(f"{name}.{attr}", getattr(motor, attr), unit, sign)
+    if values["peak_torque"] < values["rated_torque"]:
+        raise InvalidInputError(f"{name}.peak_torque must be >= its rated_torque ({values['rated_torque']:g} N·m), "
+                                f"got {values['peak_torque']:g} N·m")
+    return motor
 
 
 def static_safety_limit(*, impact: bool = False, oscillating: bool = False, high_accuracy: bool = False) -> float:
@@ -132,17 +179,19 @@ class SelectionOptions:
     max_windup : float, optional
         Allowed torsion angle at the peak torque [rad]; None: reported, not checked.
     service_factor : float
-        Factor (>= 1) applied to the duty's torques and speeds before they are compared with the
-        catalog's limits, so that a variant at exactly its limit does not pass (default 1).
+        Factor (1 to :data:`SERVICE_FACTOR_MAX`, 10) applied to the duty's torques and speeds
+        before they are compared with the catalog's limits, so that a variant at exactly its limit
+        does not pass (default 1).
     ambient_temperature : float, optional
-        Ambient temperature [°C] for the efficiency columns and motor checks; None: not computed
+        Ambient temperature [°C], above absolute zero (-273.15 °C), for the efficiency columns and motor checks; None: not computed
         (no efficiency columns; with a ``motor`` and no fixed ``efficiency`` the motor torque
         checks are ``<NA>``, "not checked: ambient temperature"; the motor speed and inertia ratio
         checks need no temperature).
     models : tuple of str, optional
         Restrict the selection to these models (default: all three).
     motor : Motor, optional
-        The motor driving the gear: adds the motor checks.
+        The motor driving the gear: adds the motor checks. An object with a Motor's ratings is
+        accepted if the ratings are valid (:func:`check_motor_ratings`).
     motor_inertia : float, optional
         Motor rotor inertia [kg·m²] when no ``motor`` is given (default 0; a Motor carries its own,
         and a different number beside it is refused). The checks read it: the inertia torque
@@ -217,10 +266,12 @@ class SelectionOptions:
         s("high_accuracy", as_bool("high_accuracy", self.high_accuracy))
         s("max_windup", _optional("max_windup", self.max_windup, "rad"))
         sf = _scalar("service_factor", self.service_factor, "1", "positive")
-        if sf < 1.0:
-            raise InvalidInputError(f"service_factor must be >= 1 (a factor of safety on torque and speed), got {sf!r}")
+        if not 1.0 <= sf <= SERVICE_FACTOR_MAX:
+            raise OutOfRangeError(f"service_factor must be >= 1 and <= {SERVICE_FACTOR_MAX:g} (a factor of safety on "
+                                  f"torque and speed; gearing practice uses 1 to about 3), got {sf!r}")
         s("service_factor", sf)
-        s("ambient_temperature", _optional("ambient_temperature", self.ambient_temperature, "degC", "any"))
+        if self.ambient_temperature is not None:
+            s("ambient_temperature", as_temperature("ambient_temperature", self.ambient_temperature))
         if self.models is not None:
             if not isinstance(self.models, str):
                 try:
@@ -233,8 +284,8 @@ class SelectionOptions:
             for m in models:
                 choice("models", m, MODELS)
             s("models", models)
-        if self.motor is not None and not all(hasattr(self.motor, a) for a in ("rated_torque", "peak_torque", "max_speed", "inertia")):
-            raise InvalidInputError(f"motor must be a csfmini.Motor, got {type(self.motor).__name__}")
+        if self.motor is not None:
+            check_motor_ratings(self.motor)
         s("motor_inertia", _scalar("motor_inertia", self.motor_inertia, "kg*m^2", "nonnegative"))
         if self.motor is not None and self.motor_inertia not in (0.0, self.motor.inertia):
             raise InvalidInputError(f"motor_inertia {self.motor_inertia!r} kg·m² contradicts the motor's inertia "

@@ -106,6 +106,8 @@ def float_array(field: str, value: Any, label) -> np.ndarray:
         raise
     except InvalidInputError as exc:
         raise DutyCycleError(str(exc)) from None
+    if isinstance(raw, (bytes, bytearray, memoryview)):  # numpy reads bytearray(b"12") as the byte values 49, 50
+        raise DutyCycleError(f"{field} must be numbers [{unit}], got {raw!r:.80} (bytes are not numbers)")
     if isinstance(raw, (pd.Series, pd.Index)):
         if pd.api.types.is_complex_dtype(raw.dtype):  # to_numpy(dtype=float) would drop the imaginary part
             raw = raw.to_numpy(dtype=object)

@@ -94,7 +94,7 @@ def test_csv_row_with_an_extra_value_is_refused(tmp_path):
     with pytest.raises(DutyCycleError, match=r"line 3 has 5 values but the header has 4 columns \(name, torque_Nm, speed_rpm, duration_s\)"):
         DutyCycle.from_csv(p)
     p.write_text("name,torque_Nm,speed_rpm,duration_s\naccelerate,4.0,30,0.1\n\nrun,1.0,60,0.4,9\n")
-    with pytest.raises(DutyCycleError, match=r"Expected 4 fields in line 4, saw 5"):
+    with pytest.raises(DutyCycleError, match=r"line 4 has 5 values but the header has 4 columns"):
         DutyCycle.from_csv(p)
 
 
