@@ -20,6 +20,7 @@ import pytest
 
 import csfmini
 from csfmini import DutyCycle, Motor, SelectionOptions, units
+from csfmini.cli import read_duty_file
 from csfmini.errors import InvalidInputError, MaskedDutyCycleError, MaskedInputError
 from csfmini.formulas import efficiency, input_shaft
 from csfmini.sizing import motor
@@ -416,3 +417,67 @@ def test_csv_row_after_a_quoted_newline_is_named_at_its_line(tmp_path):
     path.write_text('name,torque_Nm,speed_rpm,duration_s\n"a\nb",1,10,1\nc,1,10,1,5\n', encoding="utf-8")
     with pytest.raises(csfmini.DutyCycleError, match=r"line 4 has 5 values but the header has 4 columns"):
         DutyCycle.from_csv(path)
+
+
+# -- class 5 of the issue: input that costs too much is refused before it is parsed -------------------------
+def test_toml_duty_size_limit(tmp_path):
+    """A 100 MB TOML duty took 67 s and 1.15 GB. The limit (10 MiB) is checked on the file's size
+    before it is read: the file here is sparse (NUL bytes), so a read would give a TOML syntax
+    error, not the size."""
+    from csfmini.sizing.duty_files import TOML_MAX_BYTES
+    path = tmp_path / "huge.toml"
+    with open(path, "wb") as f:
+        f.truncate(TOML_MAX_BYTES + 1)
+    with pytest.raises(csfmini.DutyCycleError, match=rf"huge.toml' is {TOML_MAX_BYTES + 1} bytes \(10.0 MiB\); a TOML duty "
+                                                      rf"file may have at most {TOML_MAX_BYTES} bytes \(10 MiB\)"):
+        DutyCycle.from_toml(path)
+    with pytest.raises(csfmini.DutyCycleError, match=r"at most \d+ bytes"):
+        read_duty_file(path)
+
+
+def test_toml_duty_at_the_limit_is_read(tmp_path, monkeypatch):
+    """The limit is a bound, not a ban: a file of exactly TOML_MAX_BYTES is read (the limit
+    lowered here to the size of a small file)."""
+    from csfmini.sizing import duty_files
+    path = tmp_path / "d.toml"
+    path.write_text("[[phases]]\ntorque = 2.0\nspeed = 30\nduration = 1.0\n", encoding="utf-8")
+    monkeypatch.setattr(duty_files, "TOML_MAX_BYTES", path.stat().st_size)
+    assert DutyCycle.from_toml(path).n_phases == 1
+    monkeypatch.setattr(duty_files, "TOML_MAX_BYTES", path.stat().st_size - 1)
+    with pytest.raises(csfmini.DutyCycleError, match="a TOML duty file may have at most"):
+        DutyCycle.from_toml(path)
+
+
+def _user_curve(tmp_path, rows: int):
+    """An efficiency_compensation.csv of ``rows`` data rows after the shipped file's header."""
+    lines = (csfmini.data_dir() / "curves" / "efficiency_compensation.csv").read_text(encoding="utf-8").splitlines(True)
+    header = [line for line in lines if line.startswith("#") or "," in line and not line[0].isdigit()]
+    body = [line for line in lines if line[0].isdigit()]
+    folder = tmp_path / "curves"
+    folder.mkdir()
+    (folder / "efficiency_compensation.csv").write_text("".join(header) + "".join(body[k % len(body)] for k in range(rows)),
+                                                         encoding="utf-8")
+    return folder, len(header)
+
+
+def test_curve_file_line_limit(tmp_path):
+    """A 1e6-row curve file took 14.6 s to parse; more than MAX_LINES (100 000) lines are refused,
+    naming the file and its line count, before a row is parsed."""
+    from csfmini.catalog.curves import MAX_LINES
+    folder, head = _user_curve(tmp_path, MAX_LINES)
+    with pytest.raises(csfmini.CurveDataError, match=rf"efficiency_compensation.csv: {MAX_LINES + head} lines; a curve "
+                                                      rf"file may have at most {MAX_LINES} lines"):
+        efficiency.compensation_coefficient(0.5, data_dir=folder)
+
+
+def test_curve_file_byte_limit(tmp_path):
+    """The byte limit (16 MiB) is checked on the open file's status before its bytes are read
+    (a sparse file: no read happens)."""
+    from csfmini.catalog.curves import MAX_FILE_BYTES
+    folder = tmp_path / "curves"
+    folder.mkdir()
+    with open(folder / "efficiency_compensation.csv", "wb") as f:
+        f.truncate(MAX_FILE_BYTES + 1)
+    with pytest.raises(csfmini.CurveDataError, match=rf"{MAX_FILE_BYTES + 1} bytes; a curve file may have at most "
+                                                      rf"{MAX_FILE_BYTES} bytes \(16 MiB\)"):
+        efficiency.compensation_coefficient(0.5, data_dir=folder)

@@ -13,6 +13,12 @@ Every file is checked against :data:`CURVE_SCHEMA` (each column listed once, wit
 accepts and its role in a curve); a bad file raises :class:`CurveDataError` naming the file, the
 line and what is valid. Files are cached on the SHA-256 of the very bytes parsed.
 
+Size limits: a curve file may have at most :data:`MAX_FILE_BYTES` (16 MiB, checked on the
+file's status before it is read) and :data:`MAX_LINES` lines (100 000: rows, header and
+comments, counted before the rows are parsed). A catalog figure needs a few hundred points; the
+shipped files have fewer than 400 lines. A larger file is refused, naming the file, its size and
+the limit (parsing a million rows took 15 s).
+
 This module imports numpy, pandas, :mod:`csfmini.errors`, :mod:`csfmini._validate`,
 :mod:`csfmini.catalog` and :mod:`csfmini.catalog.variants`; the interpolators are
 :mod:`csfmini.catalog.interpolation`.
@@ -307,7 +313,8 @@ def _stamp(st: os.stat_result) -> tuple:
 
 
 #: the largest curve file read (the shipped ones are 20 kB)
-MAX_FILE_BYTES = 64 * 2**20
+MAX_FILE_BYTES = 16 * 2**20  #: [bytes] the largest curve file read (16 MiB)
+MAX_LINES = 100_000  #: the most lines a curve file may have (rows, header and comments)
 
 
 def read_bytes_bounded(path: Path) -> tuple[bytes, tuple]:
@@ -317,7 +324,8 @@ def read_bytes_bounded(path: Path) -> tuple[bytes, tuple]:
             with open(path, "rb") as f:
                 before = _stamp(os.fstat(f.fileno()))
                 if before[2] > MAX_FILE_BYTES:
-                    raise CurveDataError(f"{path}: {before[2]} bytes; a curve file may have at most {MAX_FILE_BYTES} bytes")
+                    raise CurveDataError(f"{path}: {before[2]} bytes; a curve file may have at most {MAX_FILE_BYTES} "
+                                         f"bytes ({MAX_FILE_BYTES / 2**20:g} MiB)")
                 data = f.read(MAX_FILE_BYTES + 1)
                 after = _stamp(os.fstat(f.fileno()))
         except FileNotFoundError:
@@ -416,6 +424,10 @@ def _parse_csv(name: str):
     schema = CURVE_SCHEMA[name]
 
     def parse(data: bytes, path: Path) -> pd.DataFrame:
+        count = data.count(b"\n") + (not data.endswith(b"\n"))
+        if count > MAX_LINES:
+            raise CurveDataError(f"{path}: {count} lines; a curve file may have at most {MAX_LINES} lines (rows, header "
+                                 "and comments): a catalog figure needs a few hundred points")
         lines = _decode(data, path).split("\n")
         header, header_line, rows, numbers = None, 0, [], []
         for n, raw in enumerate(lines, start=1):

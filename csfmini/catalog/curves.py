@@ -25,6 +25,7 @@ from .curve_files import (
     CURVE_SCHEMA,
     CURVE_VARIANT_COLUMNS,
     MAX_FILE_BYTES,
+    MAX_LINES,
     CurveDataError,
     CurveFile,
     CurveOrigin,
@@ -39,5 +40,5 @@ from .interpolation import Curve, CurveFamily, FamilyStack, SegmentLocator, Shar
 
 __all__ = ["Curve", "CurveFamily", "FamilyStack", "SegmentLocator", "SharedGrid", "Work", "BLOCK", "blocks", "scratch",
            "CurveValue", "CurveDataError", "CurveFile", "CurveOrigin", "CURVE_NAMES", "CURVE_COLUMNS", "CURVE_SCHEMA",
-           "CURVE_LAYOUT", "CURVE_VARIANT_COLUMNS", "MAX_FILE_BYTES", "curve_dir", "curve_data", "read_curve",
+           "CURVE_LAYOUT", "CURVE_VARIANT_COLUMNS", "MAX_FILE_BYTES", "MAX_LINES", "curve_dir", "curve_data", "read_curve",
            "curve_status"]

@@ -2,13 +2,20 @@
 :class:`~csfmini.DutyCycle` (``from_records``, ``from_frame``, ``from_csv``, ``from_dict``,
 ``from_toml``, ``read``), as a base class the duty cycle inherits, and the TOML reader.
 
-Every bad cell is named with its file, line, column and unit."""
+Every bad cell is named with its file, line, column and unit.
+
+Size limit: a TOML duty file may have at most :data:`TOML_MAX_BYTES` (10 MiB, some 200 000
+phases); a larger one is refused, naming the file, its size and the limit, before it is read
+(Python's TOML parser takes about a minute and 1 GB for 100 MB). Longer duties belong in a CSV
+file, which pandas reads in a fraction of the time.
+"""
 
 from __future__ import annotations
 
 import csv
 import math
 import numbers
+import os
 import re
 import tomllib
 import warnings
@@ -24,7 +31,10 @@ from .events import Momentary, Oscillation
 from .motion import MotionProfile
 from .phase_fields import CSV_ALIASES, CSV_EXTRA, OPTIONAL_FIELDS, PHASE_FIELDS, REQUIRED_FIELDS, first_index, number
 
-__all__ = ["DutyFiles", "read_toml"]
+__all__ = ["DutyFiles", "read_toml", "TOML_MAX_BYTES"]
+
+#: [bytes] the largest TOML duty file read (10 MiB)
+TOML_MAX_BYTES = 10 * 2**20
 
 
 def _overflows(x) -> bool:
@@ -424,6 +434,13 @@ class DutyFiles:
 def read_toml(path: str | Path) -> dict:
     """Parse a TOML file; every failure (unreadable, bad syntax, too deep, huge numbers) is a DutyCycleError."""
     label = f"duty cycle TOML {str(path)!r}"
+    try:
+        size = os.stat(path).st_size
+    except (OSError, ValueError) as exc:
+        raise DutyCycleError(f"cannot read {label}: {exc}") from None
+    if size > TOML_MAX_BYTES:
+        raise DutyCycleError(f"{label} is {size} bytes ({size / 2**20:.1f} MiB); a TOML duty file may have at most "
+                             f"{TOML_MAX_BYTES} bytes ({TOML_MAX_BYTES / 2**20:g} MiB): give a duty this long as CSV")
     try:
         text = Path(path).read_text(encoding="utf-8-sig")  # a leading byte-order mark (Windows editors) is no statement
     except (OSError, UnicodeDecodeError) as exc:
