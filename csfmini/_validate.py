@@ -12,7 +12,7 @@ from typing import Any, Callable
 import numpy as np
 
 from .errors import InvalidInputError, OutOfRangeError
-from .units import magnitude
+from .units import complex_error, magnitude, masked_reason, refuse_masked, show_value
 
 _SIGNS = {
     "any": (None, "any finite number"),
@@ -29,13 +29,28 @@ def _describe_bad(arr: np.ndarray, bad: np.ndarray) -> str:
     return f"{float(arr[index])!r} at index {where}"
 
 
+#: [°C] absolute zero: a temperature [°C] must lie above it (0 K and below are refused)
+ABSOLUTE_ZERO = -273.15
+
+
 def as_array(name: str, value: Any, unit: str, sign: str = "any") -> np.ndarray:
     """Return ``value`` as a float64 array, checked to be finite and of the given sign.
 
     ``unit`` is the SI unit the caller works in (a pint quantity is converted to it and stripped);
-    ``sign`` is ``"any"``, ``"nonnegative"`` or ``"positive"``.
+    ``sign`` is ``"any"``, ``"nonnegative"`` or ``"positive"``. A temperature (``unit`` ``"degC"``)
+    must lie above absolute zero (:data:`ABSOLUTE_ZERO`, -273.15 °C: ``Q(0, "K")`` is refused).
+    Bytes (``bytes``, ``bytearray``, ``memoryview``) are not numbers. Masked arrays and missing values
+    (``numpy.ma.masked``, ``pd.NA`` in a nullable pandas column) are refused by name
+    (:class:`~csfmini.errors.MaskedInputError`): a mask is not data, and dropping it would compute
+    the masked-out values as if they were.
+
+    >>> as_array("torque", np.ma.masked_array([-7001.0, 7000.0], mask=[1, 0]), "N*m")
+    Traceback (most recent call last):
+    ...
+    csfmini.errors.MaskedInputError: torque is a numpy masked array (1 of 2 values masked, the first at index 0): masked values are not data; fill or drop them (e.g. .filled() / .compressed())
     """
-    raw = magnitude(value, unit, name)
+    refuse_masked(name, value)
+    raw = refuse_masked(name, magnitude(value, unit, name))
     if isinstance(raw, np.ndarray) and raw.dtype.kind in "fiu":
         arr = raw.astype(float, copy=False)
     else:
@@ -45,6 +60,11 @@ def as_array(name: str, value: Any, unit: str, sign: str = "any") -> np.ndarray:
         raise InvalidInputError(
             f"{name} must be finite [{unit}], got {_describe_bad(arr, ~finite)}"
         )
+    if unit == "degC":
+        cold = arr <= ABSOLUTE_ZERO
+        if cold.any():
+            raise OutOfRangeError(f"{name} must be above absolute zero, > {ABSOLUTE_ZERO:g} °C [°C], got "
+                                  f"{_describe_bad(arr, cold)}")
     if sign != "any":
         bad = arr < 0 if sign == "nonnegative" else arr <= 0
         if bad.any():
@@ -57,23 +77,72 @@ def as_array(name: str, value: Any, unit: str, sign: str = "any") -> np.ndarray:
 _NOT_NUMBERS = (str, bytes, bool, np.bool_, complex, np.complexfloating, type(None))
 
 
+def as_temperature(name: str, value: Any) -> float:
+    """One temperature [°C], finite and above absolute zero (a pint quantity in K or °F is converted).
+
+    >>> as_temperature("ambient_temperature", 25)
+    25.0
+    >>> as_temperature("ambient_temperature", -300.0)
+    Traceback (most recent call last):
+    ...
+    csfmini.errors.OutOfRangeError: ambient_temperature must be above absolute zero, > -273.15 °C [°C], got -300.0
+    """
+    arr = as_array(name, value, "degC")
+    if arr.ndim != 0:
+        raise InvalidInputError(f"{name} must be one number [°C], got an array of shape {arr.shape}")
+    return float(arr)
+
+
+def as_bool(name: str, value: Any) -> bool:
+    """``value`` as a Python bool: only ``True``, ``False`` (and numpy's ``np.True_``, ``np.False_``)
+    are booleans. A string is refused, as ``"no"`` and ``"false"`` are truthy; so are 0 and 1 (a
+    number is not a yes or a no) and None (say False).
+
+    >>> as_bool("return_move", np.True_)
+    True
+    >>> as_bool("return_move", "no")
+    Traceback (most recent call last):
+    ...
+    csfmini.errors.InvalidInputError: return_move must be True or False, got 'no' (a string is not a boolean: any non-empty string, "no" and "false" too, would read as True)
+    """
+    if isinstance(value, (bool, np.bool_)):
+        return bool(value)
+    if isinstance(value, (str, bytes)):
+        why = ' (a string is not a boolean: any non-empty string, "no" and "false" too, would read as True)'
+    elif isinstance(value, (int, float, np.integer, np.floating)):
+        why = " (a number is not a boolean)"
+    else:
+        why = ""
+    text = repr(value)
+    text = text if len(text) <= 80 else text[:77] + "..."
+    raise InvalidInputError(f"{name} must be True or False, got {text}{why}")
+
+
 def _numbers(name: str, value: Any, raw: Any, unit: str) -> np.ndarray:
     """``raw`` as floats, refusing what only looks numeric: strings, booleans (also inside a list
     of floats, which numpy would cast to 1.0), complex numbers, None, and integers too large for
     a float."""
-    bad = InvalidInputError(f"{name} must be a number or an array of numbers [{unit}], got {value!r}")
+    bad = InvalidInputError(f"{name} must be a number or an array of numbers [{unit}], got {show_value(value, 200)}")
+    if isinstance(raw, (bytes, bytearray, memoryview)):  # numpy reads bytearray(b"12") as the byte values 49, 50
+        raise InvalidInputError(f"{name} must be a number or an array of numbers [{unit}], got {show_value(value, 200)} "
+                                "(bytes are not numbers)")
     try:
         probe = np.asarray(raw)
     except (TypeError, ValueError, OverflowError):
         raise bad from None
-    if probe.dtype.kind in "bUSVMmc":
+    if probe.dtype.kind == "c" or isinstance(raw, (complex, np.complexfloating)):
+        raise complex_error(name, value, unit)
+    if probe.dtype.kind in "bUSVMm":
         raise bad
     if probe.dtype.kind == "O" or isinstance(raw, (list, tuple)):
         try:
             items = np.asarray(raw, dtype=object).ravel().tolist()
         except (TypeError, ValueError):
             raise bad from None
-        if any(issubclass(k, _NOT_NUMBERS) for k in {type(x) for x in items}):
+        kinds = {type(x) for x in items}
+        if any(issubclass(k, (complex, np.complexfloating)) for k in kinds):
+            raise complex_error(name, value, unit)
+        if any(issubclass(k, _NOT_NUMBERS) for k in kinds):
             raise bad
     try:
         return np.asarray(probe, dtype=float)

@@ -13,6 +13,12 @@ Every file is checked against :data:`CURVE_SCHEMA` (each column listed once, wit
 accepts and its role in a curve); a bad file raises :class:`CurveDataError` naming the file, the
 line and what is valid. Files are cached on the SHA-256 of the very bytes parsed.
 
+Size limits: a curve file may have at most :data:`MAX_FILE_BYTES` (16 MiB, checked on the
+file's status before it is read) and :data:`MAX_LINES` lines (100 000: rows, header and
+comments, counted before the rows are parsed). A catalog figure needs a few hundred points; the
+shipped files have fewer than 400 lines. A larger file is refused, naming the file, its size and
+the limit (parsing a million rows took 15 s).
+
 This module imports numpy, pandas, :mod:`csfmini.errors`, :mod:`csfmini._validate`,
 :mod:`csfmini.catalog` and :mod:`csfmini.catalog.variants`; the interpolators are
 :mod:`csfmini.catalog.interpolation`.
@@ -276,12 +282,18 @@ def curve_dir(data_dir=None) -> Path:
     try:
         folder = Path(value)
     except TypeError:
-        raise InvalidInputError(f"{label} must be a path to a folder, got {value!r}") from None
-    if not folder.is_dir():
-        what = "is a file, not a folder" if folder.exists() else "does not exist"
-        files = ", ".join(f"{n}.csv" for n in CURVE_NAMES)
-        fix = "or None for the shipped data" if label == "data_dir" else "or unset CSFMINI_DATA for the shipped data"
-        raise CurveDataError(f"{label} {str(value)!r} {what}; give a folder of curve CSV files ({files}), {fix}")
+        raise InvalidInputError(f"{label} must be a path to a folder, got {value!r:.200}") from None
+    shown = str(value) if len(str(value)) <= 200 else f"{str(value)[:120]}... ({len(str(value))} characters)"
+    files = ", ".join(f"{n}.csv" for n in CURVE_NAMES)
+    fix = "or None for the shipped data" if label == "data_dir" else "or unset CSFMINI_DATA for the shipped data"
+    try:
+        is_dir, exists = folder.is_dir(), folder.exists()
+    except OSError as exc:  # a name too long for the file system, a loop of links
+        raise CurveDataError(f"{label} {shown!r} cannot be a folder ({exc.strerror or exc}); give a folder of curve "
+                             f"CSV files ({files}), {fix}") from None
+    if not is_dir:
+        what = "is a file, not a folder" if exists else "does not exist"
+        raise CurveDataError(f"{label} {shown!r} {what}; give a folder of curve CSV files ({files}), {fix}")
     return folder
 
 
@@ -301,7 +313,8 @@ def _stamp(st: os.stat_result) -> tuple:
 
 
 #: the largest curve file read (the shipped ones are 20 kB)
-MAX_FILE_BYTES = 64 * 2**20
+MAX_FILE_BYTES = 16 * 2**20  #: [bytes] the largest curve file read (16 MiB)
+MAX_LINES = 100_000  #: the most lines a curve file may have (rows, header and comments)
 
 
 def read_bytes_bounded(path: Path) -> tuple[bytes, tuple]:
@@ -311,7 +324,8 @@ def read_bytes_bounded(path: Path) -> tuple[bytes, tuple]:
             with open(path, "rb") as f:
                 before = _stamp(os.fstat(f.fileno()))
                 if before[2] > MAX_FILE_BYTES:
-                    raise CurveDataError(f"{path}: {before[2]} bytes; a curve file may have at most {MAX_FILE_BYTES} bytes")
+                    raise CurveDataError(f"{path}: {before[2]} bytes; a curve file may have at most {MAX_FILE_BYTES} "
+                                         f"bytes ({MAX_FILE_BYTES / 2**20:g} MiB)")
                 data = f.read(MAX_FILE_BYTES + 1)
                 after = _stamp(os.fstat(f.fileno()))
         except FileNotFoundError:
@@ -410,6 +424,10 @@ def _parse_csv(name: str):
     schema = CURVE_SCHEMA[name]
 
     def parse(data: bytes, path: Path) -> pd.DataFrame:
+        count = data.count(b"\n") + (not data.endswith(b"\n"))
+        if count > MAX_LINES:
+            raise CurveDataError(f"{path}: {count} lines; a curve file may have at most {MAX_LINES} lines (rows, header "
+                                 "and comments): a catalog figure needs a few hundred points")
         lines = _decode(data, path).split("\n")
         header, header_line, rows, numbers = None, 0, [], []
         for n, raw in enumerate(lines, start=1):

@@ -2,13 +2,20 @@
 :class:`~csfmini.DutyCycle` (``from_records``, ``from_frame``, ``from_csv``, ``from_dict``,
 ``from_toml``, ``read``), as a base class the duty cycle inherits, and the TOML reader.
 
-Every bad cell is named with its file, line, column and unit."""
+Every bad cell is named with its file, line, column and unit.
+
+Size limit: a TOML duty file may have at most :data:`TOML_MAX_BYTES` (10 MiB, some 200 000
+phases); a larger one is refused, naming the file, its size and the limit, before it is read
+(Python's TOML parser takes about a minute and 1 GB for 100 MB). Longer duties belong in a CSV
+file, which pandas reads in a fraction of the time.
+"""
 
 from __future__ import annotations
 
 import csv
 import math
 import numbers
+import os
 import re
 import tomllib
 import warnings
@@ -18,12 +25,16 @@ from typing import Any, Iterable, Mapping
 import numpy as np
 import pandas as pd
 
-from ..errors import DutyCycleError
+from .._validate import as_bool
+from ..errors import DutyCycleError, InvalidInputError
 from .events import Momentary, Oscillation
 from .motion import MotionProfile
 from .phase_fields import CSV_ALIASES, CSV_EXTRA, OPTIONAL_FIELDS, PHASE_FIELDS, REQUIRED_FIELDS, first_index, number
 
-__all__ = ["DutyFiles", "read_toml"]
+__all__ = ["DutyFiles", "read_toml", "TOML_MAX_BYTES"]
+
+#: [bytes] the largest TOML duty file read (10 MiB)
+TOML_MAX_BYTES = 10 * 2**20
 
 
 def _overflows(x) -> bool:
@@ -258,6 +269,10 @@ class DutyFiles:
                                     dtype={"name": object, "kind": object})
         except pd.errors.ParserWarning:
             raise DutyCycleError(f"{label}: {long_row(path)}") from None
+        except pd.errors.ParserError as exc:
+            if "Expected" in str(exc) and " fields in line " in str(exc):  # pandas counts records, not lines
+                raise DutyCycleError(f"{label}: {long_row(path)}") from None
+            raise DutyCycleError(f"cannot read {label}: {exc}".strip()) from None
         except (OSError, UnicodeDecodeError, ValueError, pd.errors.ParserError, pd.errors.EmptyDataError) as exc:
             raise DutyCycleError(f"cannot read {label}: {exc}".strip()) from None
         numeric = [c for c in frame.columns if str(c) in CSV_ALIASES or str(c) in PHASE_FIELDS
@@ -370,9 +385,10 @@ class DutyFiles:
                 raise DutyCycleError(f"[motion]: shape must be text, e.g. 'trapezoid' or 's-curve', got {motion['shape']!r}")
             move["shape"] = motion["shape"]
         if "return_move" in motion:
-            if not isinstance(motion["return_move"], bool):
-                raise DutyCycleError(f"[motion]: return_move must be true or false, got {motion['return_move']!r}")
-            move["return_move"] = motion["return_move"]
+            try:
+                move["return_move"] = as_bool("[motion]: return_move", motion["return_move"])
+            except InvalidInputError as exc:
+                raise DutyCycleError(f"{source}: {exc} (TOML: true or false, unquoted)") from None
         try:
             profile = MotionProfile.point_to_point(math.radians(num("angle_deg", "degrees", "deg")),
                                                    num("move_time", "s", "s", "positive"), **move)
@@ -419,7 +435,14 @@ def read_toml(path: str | Path) -> dict:
     """Parse a TOML file; every failure (unreadable, bad syntax, too deep, huge numbers) is a DutyCycleError."""
     label = f"duty cycle TOML {str(path)!r}"
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        size = os.stat(path).st_size
+    except (OSError, ValueError) as exc:
+        raise DutyCycleError(f"cannot read {label}: {exc}") from None
+    if size > TOML_MAX_BYTES:
+        raise DutyCycleError(f"{label} is {size} bytes ({size / 2**20:.1f} MiB); a TOML duty file may have at most "
+                             f"{TOML_MAX_BYTES} bytes ({TOML_MAX_BYTES / 2**20:g} MiB): give a duty this long as CSV")
+    try:
+        text = Path(path).read_text(encoding="utf-8-sig")  # a leading byte-order mark (Windows editors) is no statement
     except (OSError, UnicodeDecodeError) as exc:
         raise DutyCycleError(f"cannot read {label}: {exc}") from None
     try:
@@ -430,10 +453,41 @@ def read_toml(path: str | Path) -> dict:
         raise DutyCycleError(f"cannot read {label}: {exc}") from None
 
 
+def _records(path) -> list[tuple[int, str]]:
+    """The CSV's records (header and data rows) as (physical line where the record starts, its text
+    without comments), as pandas reads them: blank lines and ``#`` comments skipped, a quoted field
+    running over a line break kept in its record. Read only on an error."""
+    records: list[tuple[int, str]] = []
+    quoted, start, parts = False, 0, []
+    with open(path, newline="", encoding="utf-8-sig", errors="replace") as f:
+        for k, line in enumerate(f, 1):
+            continued = quoted
+            cut = len(line)
+            for j, ch in enumerate(line):
+                if ch == '"':
+                    quoted = not quoted
+                elif ch == "#" and not quoted:
+                    cut = j
+                    break
+            text = line[:cut]
+            if continued:
+                parts.append(text)
+            elif text.strip():
+                start, parts = k, [text]
+            else:
+                continue
+            if not quoted:
+                records.append((start, "".join(parts).rstrip("\r\n")))
+                parts = []
+    if parts:
+        records.append((start, "".join(parts)))
+    return records
+
+
 def data_lines(path) -> list[int]:
-    """Physical line numbers of the CSV's header and data rows (comments and blank lines skipped)."""
-    with open(path, newline="", encoding="utf-8", errors="replace") as f:
-        return [k for k, line in enumerate(f, 1) if line.split("#", 1)[0].strip()]
+    """Physical line numbers where the CSV's header and data rows start (comments and blank lines
+    skipped; a row after a quoted line break is counted at its own line)."""
+    return [k for k, _ in _records(path)]
 
 
 def data_line(path, row: int) -> int:
@@ -444,12 +498,10 @@ def data_line(path, row: int) -> int:
 
 def long_row(path) -> str:
     """Describe the first row with more values than the header (pandas only warns of it)."""
-    with open(path, newline="", encoding="utf-8", errors="replace") as f:
-        lines = f.readlines()
-    rows = [(k, line) for k, line in enumerate(lines, 1) if line.split("#", 1)[0].strip()]
-    header = next(csv.reader([rows[0][1].split("#", 1)[0]]))
-    for k, line in rows[1:]:
-        fields = next(csv.reader([line.split("#", 1)[0]]))
+    rows = _records(path)
+    header = next(csv.reader([rows[0][1]]))
+    for k, text in rows[1:]:
+        fields = next(csv.reader([text]))
         if len(fields) > len(header):
             return (f"line {k} has {len(fields)} values but the header has {len(header)} columns "
                     f"({', '.join(header)}); remove the extra value")

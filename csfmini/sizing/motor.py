@@ -38,8 +38,10 @@ cycle, rms 0.013142·√0.2; the top speed is (30 + 62.83·0.1/2 / (2π/60))·10
 from __future__ import annotations
 
 import functools
-from dataclasses import dataclass, field
+import threading
+from collections import OrderedDict
 from collections.abc import Mapping
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -47,7 +49,7 @@ import pandas as pd
 
 from ..catalog.series import SERIES
 from ..formulas import efficiency as _efficiency
-from .._validate import as_array, guarded, in_range, relative_margin, result
+from .._validate import as_array, as_bool, as_temperature, guarded, in_range, relative_margin, result
 from ..catalog.tables import table
 from ..errors import InvalidInputError, OutOfRangeError
 from .motion_phases import phase_peak_speed_kernel
@@ -129,32 +131,48 @@ def _variant_array(name: str, value, unit: str, V: int, sign: str = "any") -> np
     return np.broadcast_to(arr, (V,))
 
 
-_CURVES: dict = {}
+#: the curve sets' derived data (ranges, Ke's lowest α, the variant rows), the most recently used
+#: ``_CURVES_KEPT`` sets; each entry holds its curve set, so the id it is keyed by is not reused while
+#: the entry lives. Threads share it under ``_CURVES_LOCK``; a caller keeps the entry it got (never
+#: looks it up again: another thread may evict it in between).
+_CURVES: OrderedDict = OrderedDict()
+_CURVES_LOCK = threading.Lock()
+_CURVES_KEPT = 8
 
 
-def _curves(data_dir):
-    """The curve set, its ranges and Ke's lowest α, worked out once per curve set (the set is
-    rebuilt by the efficiency module when a file changes)."""
+def _curves(data_dir) -> tuple:
+    """The curve set's entry ``(curve set, its ranges, Ke's lowest α, variant rows)``, worked out
+    once per curve set (the set is rebuilt by the efficiency module when a file changes)."""
     cs = _efficiency.curve_set(data_dir)
-    hit = _CURVES.get(id(cs))
-    if hit is None or hit[0] is not cs:
-        if len(_CURVES) > 8:
-            _CURVES.clear()
-        hit = _CURVES[id(cs)] = (cs, _efficiency.curve_ranges(data_dir), float(cs.ke.domain[0]), {})
-    return hit[:3]
+    with _CURVES_LOCK:
+        hit = _CURVES.get(id(cs))
+        if hit is not None and hit[0] is cs:
+            _CURVES.move_to_end(id(cs))
+            return hit
+    entry = (cs, _efficiency.curve_ranges(data_dir), float(cs.ke.domain[0]), {})
+    with _CURVES_LOCK:
+        hit = _CURVES.get(id(cs))
+        if hit is not None and hit[0] is cs:  # another thread was first: share its entry
+            return hit
+        _CURVES[id(cs)] = entry
+        while len(_CURVES) > _CURVES_KEPT:
+            _CURVES.popitem(last=False)
+    return entry
 
 
-def _variant_rows(cs, size: tuple, ratio: tuple) -> tuple[np.ndarray, np.ndarray]:
+def _variant_rows(entry: tuple, size: tuple, ratio: tuple) -> tuple[np.ndarray, np.ndarray]:
     """The curve set's rows of the distinct (size, ratio) pairs, and each variant's index into them
-    (the models of a pair share their curves, so each pair is evaluated once)."""
-    rows = _CURVES[id(cs)][3]
+    (the models of a pair share their curves, so each pair is evaluated once). ``entry`` is the
+    curve set's entry from :func:`_curves`, kept by the caller."""
+    cs, rows = entry[0], entry[3]
     key = (size, ratio)
-    if key not in rows:
+    hit = rows.get(key)
+    if hit is None:
         pairs = list(dict.fromkeys(zip(size, ratio)))
         where = {p: i for i, p in enumerate(pairs)}
-        rows[key] = (np.array([cs.variant(int(s), int(r)) for s, r in pairs]),
-                     np.array([where[p] for p in zip(size, ratio)]))
-    return rows[key]
+        hit = (np.array([cs.variant(int(s), int(r)) for s, r in pairs]), np.array([where[p] for p in zip(size, ratio)]))
+        rows[key] = hit  # two threads may both compute it: the same arrays, one kept
+    return hit
 
 
 def _motor_input_torque_band(cs, v, T, n, temp, light):
@@ -176,11 +194,9 @@ def _motor_input_torque_band(cs, v, T, n, temp, light):
 
 
 def _temperature(ambient_temperature) -> float:
-    """The ambient temperature, one finite number [°C] (checked even when a fixed efficiency leaves it unused)."""
-    temp = as_array("ambient_temperature", ambient_temperature, "degC")
-    if temp.ndim != 0:
-        raise InvalidInputError(f"ambient_temperature must be one number [°C], got an array of shape {temp.shape}")
-    return float(temp)
+    """The ambient temperature, one finite number [°C] above absolute zero (checked even when a fixed
+    efficiency leaves it unused)."""
+    return as_temperature("ambient_temperature", ambient_temperature)
 
 
 #: the extension above the curves' top input speed widens the no-load part of the band by this factor
@@ -206,10 +222,11 @@ def _gear_input_torque(size, ratio, torque, input_speed, duration, efficiency, a
             out = np.broadcast_to(T[None, :] / (R * efficiency), (V, P))
         _finite("gear input torque |T| / (R·η)", out)
         return out, out, [f"fixed efficiency {efficiency:g}, no no-load running torque"] * V
-    cs, ranges, a_min = _curves(data_dir)
+    entry = _curves(data_dir)
+    cs, ranges, a_min, _ = entry
     lo, hi = ranges["input_speed"]
     temp = float(in_range("ambient_temperature", np.asarray(temp), "°C", *ranges["ambient_temperature"]))
-    v, inverse = _variant_rows(cs, tuple(size.tolist()), tuple(ratio.tolist()))
+    v, inverse = _variant_rows(entry, tuple(size.tolist()), tuple(ratio.tolist()))
     first = np.unique(inverse, return_index=True)[1]  # one variant per pair
     U = len(v)
     floor = a_min * cs.rated_torque.take(v)[:, None]
@@ -340,7 +357,7 @@ def motor_torque_parts(size, ratio, gear_inertia, torque, speed, duration, accel
     eta = _validated_efficiency(efficiency)
     _check_variants(tuple(size.tolist()), tuple(ratio.tolist()))
     n_in, Tm, Tm_p, peak_speed, notes = _kernel(size, ratio, J, T, n, t, a, np.zeros(V), eta, ambient_temperature,
-                                                data_dir, bool(extrapolate_curves))
+                                                data_dir, as_bool("extrapolate_curves", extrapolate_curves))
     return {"gear_torque": Tm, "gear_torque_pessimistic": Tm_p, "input_acceleration": a[None, :] * ratio[:, None],
             "motor_speed": n_in, "peak_speed": peak_speed, "note": notes}
 
@@ -467,7 +484,7 @@ def motor_figures(size, ratio, gear_inertia, torque, speed, duration, accelerati
     eta = _validated_efficiency(efficiency)
     _check_variants(tuple(size.tolist()), tuple(ratio.tolist()))
     _, Tm, Tm_p, top, notes = _kernel(size, ratio, J, T, n, t, a, Jm, eta, ambient_temperature, data_dir,
-                                      bool(extrapolate_curves))
+                                      as_bool("extrapolate_curves", extrapolate_curves))
     if peak_speed is not None:
         typed = np.abs(_phase_array("peak_speed", peak_speed, "r/min"))
         if typed.shape != n.shape:
@@ -857,7 +874,7 @@ def motor_duty(size, ratio, gear_inertia, duty, motor_inertia=0.0, *, efficiency
     Jm = _variant_array("motor_inertia", motor_inertia, "kg*m^2", 1, "nonnegative")
     eta = _validated_efficiency(efficiency)
     n_in, Tm, Tm_p, peak_speed, notes = _kernel(np.array([size]), np.array([ratio]), J, T, n, t, a, Jm, eta,
-                                                ambient_temperature, data_dir, bool(extrapolate_curves))
+                                                ambient_temperature, data_dir, as_bool("extrapolate_curves", extrapolate_curves))
     typed = getattr(duty, "peak_speed", None)
     if typed is not None:  # a typed ramp's top speed (DutyCycle peak_speed): raises the top speed, never lowers it
         typed = np.abs(_phase_array("peak_speed", typed, "r/min"))
