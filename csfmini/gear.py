@@ -22,7 +22,7 @@ import numpy as np
 import pandas as pd
 
 from . import units
-from ._validate import as_array, as_scalar, guarded, relative_margin
+from ._validate import as_array, as_bool, as_scalar, guarded, relative_margin
 from .catalog.dimensions import parse_dimension
 from .catalog.tables import table
 from .sizing.axis import Axis
@@ -89,6 +89,7 @@ class Gear:
         check_variant(self.size, self.ratio, self.model)
         object.__setattr__(self, "size", int(self.size))  # 5.0 is size 5: the code reads CSF-5-...
         object.__setattr__(self, "ratio", int(self.ratio))
+        object.__setattr__(self, "special", as_bool("special", self.special))
 
     # -- identity -------------------------------------------------------------------------
     @property
@@ -412,8 +413,7 @@ class Gear:
         (9.05, 1.6)
         """
         torque = as_scalar("torque", torque, "N*m")
-        if not isinstance(oldham, (bool, np.bool_)):
-            raise InvalidInputError(f"oldham must be True or False, got {oldham!r}")
+        oldham = as_bool("oldham", oldham)
         s = self.stiffness
         if oldham:
             try:
@@ -463,7 +463,8 @@ class Gear:
         if self._need("the input shaft load") != "1U":
             raise CatalogError(f"{self.code}: only the 1U has an input shaft (figure 13); 2XH units take the motor shaft")
         try:
-            return input_shaft_allowable_radial_load(self.size, axial_load, return_uncertainty=return_uncertainty,
+            return input_shaft_allowable_radial_load(self.size, axial_load,
+                                                     return_uncertainty=as_bool("return_uncertainty", return_uncertainty),
                                                      data_dir=data_dir)
         except CurveUnavailableError as exc:
             raise CurveUnavailableError(f"{self.code}: {exc}") from None
@@ -498,7 +499,7 @@ class Gear:
         76
         """
         v = _efficiency.load_efficiency(self.size, self.ratio, input_speed, ambient_temperature, load_torque,
-                                        data_dir=data_dir, uncertainty=bool(return_uncertainty))
+                                        data_dir=data_dir, uncertainty=as_bool("return_uncertainty", return_uncertainty))
         return v if return_uncertainty else v.value
 
     def no_load_running_torque(self, input_speed, ambient_temperature, *, return_uncertainty: bool = False, data_dir=None):
@@ -521,7 +522,7 @@ class Gear:
         2.25
         """
         v = _efficiency.no_load_running_torque(self.size, self.ratio, input_speed, ambient_temperature, data_dir=data_dir)
-        return v if return_uncertainty else v.value
+        return v if as_bool("return_uncertainty", return_uncertainty) else v.value
 
     def input_torque(self, output_torque, input_speed, ambient_temperature, *, data_dir=None):
         """Torque the motor must supply to drive an output torque [N·m]: |T| / (R · η).

@@ -202,3 +202,18 @@ def test_input_power():
     P_out = 2.0 * (1000.0 / 100) * 2 * math.pi / 60
     assert g.input_power(2.0, 1000.0, 20.0) == pytest.approx(P_out / g.efficiency(1000.0, 20.0, 2.0))
     assert g.input_power(2.0, 1000.0, 20.0) - P_out == pytest.approx(g.power_loss(2.0, 1000.0, 20.0))
+
+
+@pytest.mark.parametrize("flag", ["no", "false", 0, 1, None])
+def test_gear_flags_must_be_booleans(flag):
+    """Issue 19, class 2: a string flag is truthy, so return_uncertainty="no" returned the
+    uncertainty, and Gear(..., special="no") was a special (-SP) unit."""
+    g = csfmini.gear("CSF-14-50-1U")
+    with pytest.raises(csfmini.InvalidInputError, match="return_uncertainty must be True or False"):
+        g.efficiency(1000.0, 20.0, 2.0, return_uncertainty=flag)
+    with pytest.raises(csfmini.InvalidInputError, match="return_uncertainty must be True or False"):
+        g.no_load_running_torque(1000.0, 20.0, return_uncertainty=flag)
+    with pytest.raises(csfmini.InvalidInputError, match="oldham must be True or False"):
+        g.positioning_budget(4.0, oldham=flag)
+    with pytest.raises(csfmini.InvalidInputError, match="special must be True or False"):
+        csfmini.Gear(14, 50, "1U", special=flag)

@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from .._validate import as_array, as_scalar, choice
+from .._validate import as_array, as_bool, as_scalar, choice
 from ..errors import InvalidInputError
 from .motion_pieces import JerkPiece, SampledPiece, frozen_array, piece_peak_speed
 
@@ -160,6 +160,7 @@ class MotionProfile:
         T = _positive_time("move_time", move_time)
         dw = _positive_time("dwell", dwell, zero_ok=True)
         try:
+            return_move = as_bool("return_move", return_move)
             f = as_scalar("accel_fraction", accel_fraction, "1")
             fj = as_scalar("jerk_fraction", jerk_fraction, "1")
             choice("shape", shape, SHAPES)

@@ -428,3 +428,10 @@ def test_a_profile_of_things_that_are_not_pieces_is_refused_by_name(pieces):
     AttributeError; the pieces are checked where they enter."""
     with pytest.raises(MotionError, match=r"pieces\[0\] must be a JerkPiece or a SampledPiece"):
         MotionProfile(pieces)
+
+
+@pytest.mark.parametrize("flag", ["no", "false", 0, 1, None])
+def test_return_move_must_be_a_boolean(flag):
+    """Issue 19, class 2: return_move="no" added a return move (any string is truthy)."""
+    with pytest.raises(MotionError, match="return_move must be True or False"):
+        MotionProfile.point_to_point(1.0, 0.3, return_move=flag)
