@@ -30,11 +30,12 @@ from .duty import DutyCycle
 from ..catalog.variants import variant_arrays
 from ..formulas import efficiency as _efficiency
 from ..errors import CurveDataError, InvalidInputError, OutOfRangeError
+from ..units import RPM
 from .motor import Motor, drive_inertia_ratio_kernel, motor_torque_parts
 from .options import REFERENCE_TEMPERATURE, SelectionOptions
 
 __all__ = ["CHECKS", "Check", "DutyBatch", "BatchSelection", "CheckReport", "select", "select_many", "check",
-           "operating_point", "select_with_motors", "MOTOR_CHECKS"]
+           "operating_point", "operating_points", "OPERATING_POINT_COLUMNS", "select_with_motors", "MOTOR_CHECKS"]
 
 _CHECK_NAMES = pd.array([c.name for c in CHECKS], dtype="str")
 _OPTION_NAMES = frozenset(f.name for f in dataclasses.fields(SelectionOptions))
@@ -133,23 +134,30 @@ def select(duty: "Axis | DutyCycle", options: SelectionOptions | None = None, *,
         notes = np.asarray(results["_motor_notes"], dtype=object)[order]
         frame["motor_torque_basis"] = pd.array(["extrapolated" if "motor torque extrapolated" in n else "curves" for n in notes],
                                                dtype="str")
-    if opts.ambient_temperature is not None:
-        extra = pd.DataFrame([operating_point(code, duty, opts.ambient_temperature, service_factor=opts.service_factor)
-                              for code in frame["code"]])
+    if opts.ambient_temperature is not None:  # the efficiency columns: one evaluation for every variant
+        op = operating_points(spec, duty, opts.ambient_temperature, service_factor=opts.service_factor)
+        extra = pd.DataFrame({k: (pd.array(a.take(order), dtype="str") if a.dtype == object else a.take(order))
+                              for k, a in op.items()})
         attrs = dict(frame.attrs)
         frame = pd.concat([frame, extra], axis=1)
         frame.attrs.update(attrs)  # pd.concat drops attrs
     return frame
 
 
+#: the columns of :func:`operating_point` and :func:`operating_points`, in the ranked table's order
+OPERATING_POINT_COLUMNS = ("efficiency_min", "efficiency_uncertainty", "motor_torque_peak", "no_load_torque_at_max_speed",
+                           "power_loss_average", "efficiency_source", "efficiency_note")
+
+
 def operating_point(code: str, duty: DutyCycle, ambient_temperature: float, *, service_factor: float = 1.0) -> dict:
     """Efficiency, motor torque, no-load torque and loss of one variant over a duty's driving phases.
 
-    From the efficiency and no-load running torque curves (an estimate by default): the lowest
-    efficiency of the driving phases with its uncertainty, the peak motor torque, the no-load
+    From the efficiency and no-load running torque curves (an estimate by default, p. 15-16): the
+    lowest efficiency of the driving phases with its uncertainty, the peak motor torque, the no-load
     torque at the highest input speed and the average power loss over the cycle. Where a phase
     lies outside the curves the numbers are NaN and ``efficiency_note`` says why; curve data that
     cannot be read (a missing or broken data folder) raises :class:`~csfmini.errors.CurveDataError`.
+    The one-variant case of :func:`operating_points`, which :func:`select` calls for every variant.
 
     Parameters
     ----------
@@ -176,32 +184,223 @@ def operating_point(code: str, duty: DutyCycle, ambient_temperature: float, *, s
     >>> round(100 * op["efficiency_min"]), op["efficiency_source"]
     (76, 'estimate')
     """
-    temperature = float(as_array("ambient_temperature", ambient_temperature, "degC"))
     spec = variant_arrays()
     hit = np.flatnonzero(spec["code"] == code)
     if not hit.size:
         raise InvalidInputError(f"code {code!r} is not a full ordering code of the catalog's variants")
-    size, ratio, rated = int(spec["size"][hit[0]]), int(spec["ratio"][hit[0]]), float(spec["rated_torque"][hit[0]])
+    one = {k: spec[k][hit[:1]] for k in ("size", "ratio", "rated_torque")}
+    op = operating_points(one, duty, ambient_temperature, service_factor=service_factor)
+    return {k: (str(a[0]) if a.dtype == object else float(a[0])) for k, a in op.items()}
+
+
+def operating_points(variants, duty: DutyCycle, ambient_temperature: float, *, service_factor: float = 1.0) -> dict:
+    """:func:`operating_point` of many variants at once: one evaluation of the curves for all of them.
+
+    Per variant, over the duty's driving phases (speed ≠ 0 and duration > 0), with the phase's
+    output torque T = s·|T_out| and input speed n = s·|n_out|·R (s the service factor):
+
+    - ``efficiency_min``: the lowest load efficiency η(n, T) of the phases (T = 0 taken at the rated
+      torque, where Ke = 1), ``efficiency_uncertainty`` its uncertainty at that phase;
+    - ``motor_torque_peak``: the largest input torque |T| / (R η) (the no-load running torque where T = 0);
+    - ``no_load_torque_at_max_speed``: the no-load running torque at the highest input speed;
+    - ``power_loss_average``: Σ (T_in − T/R)·n·t / cycle time [W] (input power − output power).
+
+    These are the definitions of :func:`~csfmini.formulas.efficiency.load_efficiency`,
+    :func:`~csfmini.formulas.efficiency.input_torque`, :func:`~csfmini.formulas.efficiency.power_loss` and
+    :func:`~csfmini.formulas.efficiency.no_load_running_torque` (p. 15-16), evaluated for all the
+    variants' phases by one call of the efficiency module's
+    :func:`~csfmini.formulas.efficiency.input_torque_band` (its nominal end is the input torque;
+    η = T / (R·T_in), and the uncertainty u = η − T / (R·T_pess) from its pessimistic end
+    T / (R (η − u)), equal to the curves' own to float rounding, about 1e-15 relative, phases
+    whose efficiencies differ by less than that taken as one efficiency) and one of
+    ``no_load_kernel``; the variants of one (size, ratio) share the evaluation. A variant
+    with a phase outside its curves (input speed, temperature, or a torque ratio below 1 off
+    the Ke curve) gets NaN and, as ``efficiency_note``, the refusal of those public functions in
+    that order (they are asked only for the variants outside, to word it). A curve folder
+    that cannot be read raises :class:`~csfmini.errors.CurveDataError`, a variant the curve data
+    lacks :class:`~csfmini.errors.CatalogError`.
+
+    Parameters
+    ----------
+    variants : mapping of str to numpy.ndarray
+        Columns of :func:`~csfmini.catalog.variants.variant_arrays` (or of a subset of its rows):
+        ``size``, ``ratio`` and ``rated_torque`` [N·m], one entry per variant.
+    duty : DutyCycle
+        The duty cycle.
+    ambient_temperature : float
+        Ambient temperature [°C].
+    service_factor : float, optional
+        The factor (>= 1) on the duty's torques and speeds, as in :func:`operating_point`.
+
+    Returns
+    -------
+    dict of str to numpy.ndarray
+        The columns of :data:`OPERATING_POINT_COLUMNS`, (V,) each: floats, and ``efficiency_source``
+        and ``efficiency_note`` as object arrays of str ("" where there is none).
+
+    Examples
+    --------
+    >>> op = operating_points(variant_arrays(), DutyCycle([2.0, 0.0], [10.0, 0.0], [1.0, 1.0]), 20.0)
+    >>> i = list(variant_arrays()["code"]).index("CSF-8-100-2XH-F")
+    >>> round(100 * op["efficiency_min"][i]), str(op["efficiency_source"][i])
+    (76, 'estimate')
+    >>> int(np.isnan(op["efficiency_min"]).sum()), op["efficiency_note"][0]  # ratio 30: 300 r/min input
+    (12, 'input_speed of efficiency of CSF-5-30 must lie in [500, 3500], got 300.0')
+    """
+    temperature = as_array("ambient_temperature", ambient_temperature, "degC")
+    if temperature.ndim != 0:
+        raise InvalidInputError(f"ambient_temperature must be one number [°C], got an array of shape {temperature.shape}")
+    temperature = float(temperature)
     sf = float(as_array("service_factor", service_factor, "1", "positive"))
+    if not isinstance(duty, DutyCycle):
+        raise InvalidInputError(f"duty must be a DutyCycle, got {type(duty).__name__}")
+    cs = _efficiency.curve_set()  # a folder that cannot be read raises CurveDataError here
+    size, ratio = np.asarray(variants["size"]), np.asarray(variants["ratio"])
+    rated = np.asarray(variants["rated_torque"], dtype=float)
+    rows, inverse, first = _pair_rows(cs, size, ratio)
+    U = len(rows)
     driving = (np.abs(duty.speed) > 0) & (duty.duration > 0)
-    T, n_in, t = sf * np.abs(duty.torque[driving]), sf * np.abs(duty.speed[driving]) * ratio, duty.duration[driving]
+    T = sf * np.abs(duty.torque[driving])
+    speed = sf * np.abs(duty.speed[driving])
+    t = duty.duration[driving]
+    R = ratio[first].astype(float)
+    n = speed[None, :] * R[:, None]  # (U, P) the input speeds [r/min], as s·|n|·R per variant
+    T_eff = np.where(T[None, :] > 0, T[None, :], rated[first][:, None])  # η is taken at the rated torque where T = 0
+    notes = np.full(U, "", dtype=object)
+    for u in np.flatnonzero(~_inside(cs, rows, T, T_eff, n, temperature)):  # the public functions word the refusal
+        notes[u] = _refusal(int(size[first[u]]), int(ratio[first[u]]), T, n[u], temperature, T_eff[u]) or ""
+    good = np.flatnonzero(notes == "")
+    out = np.full((5, U), np.nan)
     try:
-        eff = _efficiency.load_efficiency(size, ratio, n_in, temperature, np.where(T > 0, T, rated))
-        motor = _efficiency.input_torque(size, ratio, T, n_in, temperature)
-        loss = _efficiency.power_loss(size, ratio, T, n_in, temperature)
-        idle = _efficiency.no_load_running_torque(size, ratio, n_in.max(), temperature).value
+        out[:, good] = _points(cs, rows[good], R[good], T, T_eff[good], n[good], t, temperature, duty.cycle_time)
+    except (FloatingPointError, OutOfRangeError) as exc:
+        if isinstance(exc, CurveDataError):
+            raise
+        for u in good:  # one (size, ratio) at a time: only those that cannot be computed are NaN
+            try:
+                out[:, u:u + 1] = _points(cs, rows[u:u + 1], R[u:u + 1], T, T_eff[u:u + 1], n[u:u + 1], t, temperature,
+                                          duty.cycle_time)
+            except (FloatingPointError, OutOfRangeError) as one:
+                if isinstance(one, CurveDataError):
+                    raise
+                notes[u] = _refusal(int(size[first[u]]), int(ratio[first[u]]), T, n[u], temperature, T_eff[u]) or str(one)
+    sources = np.array([cs.efficiency_source(int(v)) if not note else "" for v, note in zip(rows, notes)], dtype=object)
+    cols = dict(zip(OPERATING_POINT_COLUMNS[:5], out[:, inverse]))
+    cols["efficiency_source"], cols["efficiency_note"] = sources[inverse], notes[inverse]
+    return cols
+
+
+#: curve set id -> (the set, (size, ratio) pairs -> (rows, inverse, first), the ranges of each row's curves)
+_PAIRS: dict = {}
+
+
+def _curve_cache(cs) -> list:
+    hit = _PAIRS.get(id(cs))
+    if hit is None or hit[0] is not cs:
+        if len(_PAIRS) > 8:
+            _PAIRS.clear()
+        hit = _PAIRS[id(cs)] = [cs, {}, None]
+    return hit
+
+
+def _pair_rows(cs, size: np.ndarray, ratio: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The curve set's rows of the distinct (size, ratio) pairs, each variant's index into them, and
+    the first variant of each pair (the models of a pair share their curves)."""
+    found = _curve_cache(cs)[1]
+    key = (size.tobytes(), ratio.tobytes(), size.dtype.str, ratio.dtype.str)
+    if key not in found:
+        pairs = list(dict.fromkeys(zip(size.tolist(), ratio.tolist())))
+        where = {p: i for i, p in enumerate(pairs)}
+        inverse = np.array([where[p] for p in zip(size.tolist(), ratio.tolist())], dtype=np.intp)
+        rows = np.array([cs.variant(int(s), int(r)) for s, r in pairs], dtype=np.intp)
+        first = np.unique(inverse, return_index=True)[1] if len(inverse) else np.zeros(0, dtype=np.intp)
+        if len(found) > 64:
+            found.clear()
+        found[key] = (rows, inverse, first)
+    return found[key]
+
+
+def _ranges(cs) -> np.ndarray:
+    """(8, rows) per row of the curve set: the efficiency family's input speeds (lo, hi) and the
+    temperatures every one of its curves covers (lo, hi), then the same of the no-load family; NaN
+    for a row without its curves (never inside)."""
+    hit = _curve_cache(cs)
+    if hit[2] is None:
+        out = np.full((8, len(cs.pairs)), np.nan)
+        for v in range(len(cs.pairs)):
+            for k, (groups, family) in enumerate(((cs.eff_group, cs.efficiency_family), (cs.nl_group, cs.no_load_family))):
+                if groups[v] < 0:
+                    continue
+                fam = family(v)
+                domains = np.array([c.domain for c in fam.curves])
+                out[4 * k:4 * k + 4, v] = (*fam.parameter_range, domains[:, 0].max(), domains[:, 1].min())
+        hit[2] = out
+    return hit[2]
+
+
+def _inside(cs, rows, T, T_eff, n, temperature: float) -> np.ndarray:
+    """(U,) True where every point lies inside the curves the public functions check (the efficiency
+    curves at every phase, Ke at α = T_eff / Tr < 1, the no-load curves at every phase if one has
+    T = 0, else at the highest speed): they cannot refuse it. False may still be inside (the temperature range is
+    that of every curve of the family): :func:`_refusal` decides."""
+    r = _ranges(cs)[:, rows]
+    with np.errstate(invalid="ignore"):
+        ok = (r[2] <= temperature) & (temperature <= r[3]) & (r[6] <= temperature) & (temperature <= r[7])
+        ok &= ((r[0][:, None] <= n) & (n <= r[1][:, None])).all(axis=1)
+        # the no-load curves: at every phase's speed when a phase has T = 0, else at the highest speed
+        idle = n if (T == 0).any() else n.max(axis=1, keepdims=True)
+        ok &= ((r[4][:, None] <= idle) & (idle <= r[5][:, None])).all(axis=1)
+        lo, hi = cs.ke.domain
+        alpha = T_eff / cs.rated_torque[rows][:, None]
+        ok &= ~((alpha < 1.0) & ((alpha < lo) | (alpha > hi))).any(axis=1)
+    return ok
+
+
+def _refusal(size: int, ratio: int, T, n, temperature: float, T_eff) -> str | None:
+    """The refusal (OutOfRangeError's message) of the public efficiency functions for one variant's
+    driving phases, called in the order that defines the operating point; None if none refuses."""
+    try:
+        _efficiency.load_efficiency(size, ratio, n, temperature, T_eff)
+        _efficiency.input_torque(size, ratio, T, n, temperature)
+        _efficiency.power_loss(size, ratio, T, n, temperature)
+        _efficiency.no_load_running_torque(size, ratio, n.max(), temperature)
     except CurveDataError:  # a broken curve folder is an error, never a NaN
         raise
     except OutOfRangeError as exc:  # the phase lies outside the curves: NaN, and the note says why
-        nan = float("nan")
-        return {"efficiency_min": nan, "efficiency_uncertainty": nan, "motor_torque_peak": nan,
-                "no_load_torque_at_max_speed": nan, "power_loss_average": nan,
-                "efficiency_source": "", "efficiency_note": str(exc)}
-    worst = int(np.argmin(eff.value))
-    return {"efficiency_min": float(np.min(eff.value)), "efficiency_uncertainty": float(np.atleast_1d(eff.uncertainty)[worst]),
-            "motor_torque_peak": float(np.max(motor)), "no_load_torque_at_max_speed": float(idle),
-            "power_loss_average": float(np.sum(loss * t) / duty.cycle_time),
-            "efficiency_source": eff.source, "efficiency_note": ""}
+        return str(exc)
+    return None
+
+
+#: relative difference of two efficiencies recovered from the input torque (a few ulp each) within which
+#: they are one efficiency
+_TIE = 16 * np.finfo(float).eps
+
+
+def _points(cs, rows, R, T, T_eff, n, t, temperature: float, cycle_time: float) -> np.ndarray:
+    """(5, U) efficiency_min, its uncertainty, motor_torque_peak, no_load_torque_at_max_speed and
+    power_loss_average of U (size, ratio) rows whose points lie inside the curves, from one call of
+    ``input_torque_band`` (the duty's torques, then T_eff) and one of ``no_load_kernel``, with the
+    floating-point traps of the public functions on."""
+    U, P = n.shape
+    if not U:
+        return np.empty((5, 0))
+    with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
+        TT = np.broadcast_to(T[None, :], (U, P))
+        v = np.repeat(rows, P)
+        nominal, pessimistic = _efficiency.input_torque_band(cs, np.concatenate([v, v]), np.concatenate([TT.ravel(), T_eff.ravel()]),
+                                                             np.concatenate([n.ravel(), n.ravel()]), np.full(2 * U * P, temperature))
+        motor = nominal[:U * P].reshape(U, P)
+        Rc = R[:, None]
+        eta = T_eff / (Rc * nominal[U * P:].reshape(U, P))  # T_in = T / (R η)
+        unc = eta - T_eff / (Rc * pessimistic[U * P:].reshape(U, P))  # T_pess = T / (R (η − u))
+        loss = (motor - TT / Rc) * n * RPM  # input power − output power [W]
+        idle, _ = _efficiency.no_load_kernel(cs, rows, n.max(axis=1), np.full(U, temperature), True)
+        # the uncertainty of the first phase at the lowest efficiency; η recovered from T_in differs from the
+        # curves' by a few ulp, so phases of one efficiency (Ke = 1 from some α < 1 on) stay tied within _TIE
+        low = eta.min(axis=1)
+        worst = (eta <= low[:, None] * (1.0 + _TIE)).argmax(axis=1)
+        return np.stack([low, unc[np.arange(U), worst], motor.max(axis=1), idle,
+                         (loss * t).sum(axis=1) / cycle_time])
 
 
 _PLAIN = (float, int, str, bool, type(None))
