@@ -268,7 +268,7 @@ def operating_points(variants, duty: DutyCycle, ambient_temperature: float, *, s
     T_eff = np.where(T[None, :] > 0, T[None, :], rated[first][:, None])  # η is taken at the rated torque where T = 0
     notes = np.full(U, "", dtype=object)
     for u in np.flatnonzero(~_inside(cs, rows, T, T_eff, n, temperature)):  # the public functions word the refusal
-        notes[u] = _refusal(int(size[first[u]]), int(ratio[first[u]]), T, n[u], temperature, T_eff[u]) or ""
+        notes[u] = _refusal(cs, rows[u], T, n[u], temperature, T_eff[u]) or ""
     good = np.flatnonzero(notes == "")
     out = np.full((5, U), np.nan)
     try:
@@ -283,7 +283,7 @@ def operating_points(variants, duty: DutyCycle, ambient_temperature: float, *, s
             except (FloatingPointError, OutOfRangeError) as one:
                 if isinstance(one, CurveDataError):
                     raise
-                notes[u] = _refusal(int(size[first[u]]), int(ratio[first[u]]), T, n[u], temperature, T_eff[u]) or str(one)
+                notes[u] = _refusal(cs, rows[u], T, n[u], temperature, T_eff[u]) or str(one)
     sources = np.array([cs.efficiency_source(int(v)) if not note else "" for v, note in zip(rows, notes)], dtype=object)
     cols = dict(zip(OPERATING_POINT_COLUMNS[:5], out[:, inverse]))
     cols["efficiency_source"], cols["efficiency_note"] = sources[inverse], notes[inverse]
@@ -356,10 +356,14 @@ def _inside(cs, rows, T, T_eff, n, temperature: float) -> np.ndarray:
     return ok
 
 
-def _refusal(size: int, ratio: int, T, n, temperature: float, T_eff) -> str | None:
-    """The refusal (OutOfRangeError's message) of the public efficiency functions for one variant's
-    driving phases, called in the order that defines the operating point; None if none refuses."""
+def _refusal(cs, v, T, n, temperature: float, T_eff) -> str | None:
+    """The refusal (OutOfRangeError's message) of the public efficiency functions for the driving
+    phases of curve row ``v``, called in the order that defines the operating point; None if none
+    refuses. The first check of :func:`~csfmini.formulas.efficiency.load_efficiency` (the efficiency
+    curves' ``check_domain`` at every phase) is asked directly: the common refusal, at a tenth of the cost."""
+    size, ratio = cs.pairs[int(v)]
     try:
+        cs.efficiency_family(int(v)).check_domain(n, np.full(n.shape, temperature))
         _efficiency.load_efficiency(size, ratio, n, temperature, T_eff)
         _efficiency.input_torque(size, ratio, T, n, temperature)
         _efficiency.power_loss(size, ratio, T, n, temperature)
