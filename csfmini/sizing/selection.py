@@ -122,25 +122,20 @@ def select(duty: "Axis | DutyCycle", options: SelectionOptions | None = None, *,
         order = np.lexsort((spec["model_order"], -key, spec["size"], ~passes))
     else:
         order = np.lexsort((spec["model_order"], spec["size"], -key, governing, ~passes))
+    extra = {}  # columns after the checks', in the variants' order (object arrays are str columns)
+    if opts.extrapolate_curves and "_motor_notes" in results:  # label what the curves' extension gave
+        extra["motor_torque_basis"] = np.array(["extrapolated" if "motor torque extrapolated" in n else "curves"
+                                                for n in results["_motor_notes"]], dtype=object)
+    if opts.ambient_temperature is not None:  # the efficiency columns: one evaluation for every variant
+        extra.update(operating_points(spec, duty, opts.ambient_temperature, service_factor=opts.service_factor))
     frame = _frame(opts.models, values, limits, margins, applicable, passes, failed.sum(axis=0), governing, min_margin,
-                   order)
+                   order, extra)
     frame.attrs["life_basis"] = {"wave_generator_life": opts.life_basis, "bearing_life": "L10"}
     frame.attrs["options"] = opts
     if "_not_checked" in results:  # checks with their data but without what they need (a temperature)
         frame.attrs["not_checked"] = dict(results["_not_checked"])
     if results.get("_assumptions"):
         frame.attrs["assumptions"] = list(results["_assumptions"])
-    if opts.extrapolate_curves and "_motor_notes" in results:  # label what the curves' extension gave
-        notes = np.asarray(results["_motor_notes"], dtype=object)[order]
-        frame["motor_torque_basis"] = pd.array(["extrapolated" if "motor torque extrapolated" in n else "curves" for n in notes],
-                                               dtype="str")
-    if opts.ambient_temperature is not None:  # the efficiency columns: one evaluation for every variant
-        op = operating_points(spec, duty, opts.ambient_temperature, service_factor=opts.service_factor)
-        extra = pd.DataFrame({k: (pd.array(a.take(order), dtype="str") if a.dtype == object else a.take(order))
-                              for k, a in op.items()})
-        attrs = dict(frame.attrs)
-        frame = pd.concat([frame, extra], axis=1)
-        frame.attrs.update(attrs)  # pd.concat drops attrs
     return frame
 
 
@@ -483,8 +478,10 @@ def _frame_from_blocks(blocks: list, columns: pd.Index, length: int, data) -> pd
     return make(blocks, index=pd.RangeIndex(length), columns=columns.view())
 
 
-def _frame(models, values, limits, margins, applicable, passes, fails, governing, min_margin, order) -> pd.DataFrame:
-    """The ranked table, columns in the documented order (check by check), rows in ``order``."""
+def _frame(models, values, limits, margins, applicable, passes, fails, governing, min_margin, order,
+           extra: dict | None = None) -> pd.DataFrame:
+    """The ranked table, columns in the documented order (check by check), rows in ``order``; then the
+    ``extra`` columns (name -> (V,) array in the variants' order: float, or object for a str column)."""
     lay = _layout()
     codes, model, ints = _variant_columns(models)
     C, V = len(CHECKS), len(order)
@@ -501,15 +498,24 @@ def _frame(models, values, limits, margins, applicable, passes, fails, governing
               _CHECK_NAMES.take(governing.take(order))]
     arrays += [pd.arrays.BooleanArray(flags[i], flags[C + i]) for i in range(C)]
     blocks = list(zip(arrays, lay["placements"]))
+    names, columns = lay["names"], lay["columns"]
+    if extra:
+        names = names + list(extra)
+        columns = columns.append(pd.Index(list(extra), dtype=columns.dtype))
+        at = {k: i for i, k in enumerate(names)}
+        floats = [k for k, a in extra.items() if a.dtype != object]
+        if floats:
+            blocks.append((np.stack([extra[k] for k in floats]).take(order, axis=1), np.array([at[k] for k in floats])))
+        blocks += [(pd.array(a.take(order), dtype="str"), np.array([at[k]])) for k, a in extra.items() if a.dtype == object]
 
     def data() -> dict:
         cols = {}
         for arr, at in blocks:
             for j, i in enumerate(at):
-                cols[lay["names"][i]] = arr[j] if isinstance(arr, np.ndarray) else arr
-        return {k: cols[k] for k in lay["names"]}
+                cols[names[i]] = arr[j] if isinstance(arr, np.ndarray) else arr
+        return {k: cols[k] for k in names}
 
-    frame = _frame_from_blocks(blocks, lay["columns"], V, data)
+    frame = _frame_from_blocks(blocks, columns, V, data)
     frame.attrs["units"] = dict(lay["units"])
     return frame
 

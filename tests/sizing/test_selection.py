@@ -174,9 +174,13 @@ def test_gear_check_needs_a_full_code_and_known_options():
 
 def test_fast_frame_constructor_builds_what_the_public_one_builds(monkeypatch):
     """The table built from its blocks equals the public constructor's from the same columns (the
-    fallback where pandas lacks create_dataframe_from_blocks), dtypes, column index and all."""
+    fallback where pandas lacks create_dataframe_from_blocks), dtypes, column index and all; with
+    the columns after the checks' too (the efficiency columns, the motor torque's basis)."""
     d = pick_and_place(radial_load=50.0, radial_arm=0.02)
-    for options in ({}, {"rank_by": "governing", "models": ("2XH-J",), "max_windup": 2e-3}):
+    motor = csfmini.Motor(0.0955, 0.286, 5000, 1e-6)
+    for options in ({}, {"rank_by": "governing", "models": ("2XH-J",), "max_windup": 2e-3},
+                    {"ambient_temperature": 20.0, "service_factor": 1.5},
+                    {"ambient_temperature": -10.0, "motor": motor, "extrapolate_curves": True, "models": ("1U",)}):
         fast = csfmini.select(d, **options)
         with monkeypatch.context() as m:
             m.delattr(pd.api.internals, "create_dataframe_from_blocks")
@@ -185,6 +189,13 @@ def test_fast_frame_constructor_builds_what_the_public_one_builds(monkeypatch):
         assert list(fast.dtypes) == list(public.dtypes) and fast.attrs.keys() == public.attrs.keys()
         assert str(fast["code"].dtype) == "str" and fast["passes"].dtype == bool
         assert str(fast["peak_torque_ok"].dtype) == "boolean" and fast["size"].dtype == np.int64
+        if "ambient_temperature" in options:
+            assert list(fast.columns[-7:]) == ["efficiency_min", "efficiency_uncertainty", "motor_torque_peak",
+                                               "no_load_torque_at_max_speed", "power_loss_average", "efficiency_source",
+                                               "efficiency_note"]
+            assert str(fast["efficiency_note"].dtype) == "str" and fast["efficiency_min"].notna().any()
+        if "motor" in options:
+            assert fast.columns[-8] == "motor_torque_basis" and str(fast["motor_torque_basis"].dtype) == "str"
 
 
 def test_tables_do_not_share_their_columns_or_attrs():
