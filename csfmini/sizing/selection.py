@@ -127,7 +127,8 @@ def select(duty: "Axis | DutyCycle", options: SelectionOptions | None = None, *,
         extra["motor_torque_basis"] = np.array(["extrapolated" if "motor torque extrapolated" in n else "curves"
                                                 for n in results["_motor_notes"]], dtype=object)
     if opts.ambient_temperature is not None:  # the efficiency columns: one evaluation for every variant
-        extra.update(operating_points(spec, duty, opts.ambient_temperature, service_factor=opts.service_factor))
+        extra.update(operating_points(spec["size"], spec["ratio"], duty, opts.ambient_temperature,
+                                      service_factor=opts.service_factor))
     frame = _frame(opts.models, values, limits, margins, applicable, passes, failed.sum(axis=0), governing, min_margin,
                    order, extra)
     frame.attrs["life_basis"] = {"wave_generator_life": opts.life_basis, "bearing_life": "L10"}
@@ -183,12 +184,12 @@ def operating_point(code: str, duty: DutyCycle, ambient_temperature: float, *, s
     hit = np.flatnonzero(spec["code"] == code)
     if not hit.size:
         raise InvalidInputError(f"code {code!r} is not a full ordering code of the catalog's variants")
-    one = {k: spec[k][hit[:1]] for k in ("size", "ratio", "rated_torque")}
-    op = operating_points(one, duty, ambient_temperature, service_factor=service_factor)
+    op = operating_points(spec["size"][hit[:1]], spec["ratio"][hit[:1]], duty, ambient_temperature,
+                          service_factor=service_factor)
     return {k: (str(a[0]) if a.dtype == object else float(a[0])) for k, a in op.items()}
 
 
-def operating_points(variants, duty: DutyCycle, ambient_temperature: float, *, service_factor: float = 1.0) -> dict:
+def operating_points(size, ratio, duty: DutyCycle, ambient_temperature: float, *, service_factor: float = 1.0) -> dict:
     """:func:`operating_point` of many variants at once: one evaluation of the curves for all of them.
 
     Per variant, over the duty's driving phases (speed ≠ 0 and duration > 0), with the phase's
@@ -217,9 +218,9 @@ def operating_points(variants, duty: DutyCycle, ambient_temperature: float, *, s
 
     Parameters
     ----------
-    variants : mapping of str to numpy.ndarray
-        Columns of :func:`~csfmini.catalog.variants.variant_arrays` (or of a subset of its rows):
-        ``size``, ``ratio`` and ``rated_torque`` [N·m], one entry per variant.
+    size, ratio : array_like of int
+        The variants' sizes and ratios, one entry each (1-D, of one length: the columns of
+        :func:`~csfmini.catalog.variants.variant_arrays` or of some of its rows).
     duty : DutyCycle
         The duty cycle.
     ambient_temperature : float
@@ -235,8 +236,9 @@ def operating_points(variants, duty: DutyCycle, ambient_temperature: float, *, s
 
     Examples
     --------
-    >>> op = operating_points(variant_arrays(), DutyCycle([2.0, 0.0], [10.0, 0.0], [1.0, 1.0]), 20.0)
-    >>> i = list(variant_arrays()["code"]).index("CSF-8-100-2XH-F")
+    >>> spec = variant_arrays()
+    >>> op = operating_points(spec["size"], spec["ratio"], DutyCycle([2.0, 0.0], [10.0, 0.0], [1.0, 1.0]), 20.0)
+    >>> i = list(spec["code"]).index("CSF-8-100-2XH-F")
     >>> round(100 * op["efficiency_min"][i]), str(op["efficiency_source"][i])
     (76, 'estimate')
     >>> int(np.isnan(op["efficiency_min"]).sum()), op["efficiency_note"][0]  # ratio 30: 300 r/min input
@@ -249,9 +251,10 @@ def operating_points(variants, duty: DutyCycle, ambient_temperature: float, *, s
     sf = float(as_array("service_factor", service_factor, "1", "positive"))
     if not isinstance(duty, DutyCycle):
         raise InvalidInputError(f"duty must be a DutyCycle, got {type(duty).__name__}")
+    size, ratio = _whole("size", size), _whole("ratio", ratio)
+    if size.shape != ratio.shape:
+        raise InvalidInputError(f"size and ratio must have one entry per variant, got {size.size} sizes and {ratio.size} ratios")
     cs = _efficiency.curve_set()  # a folder that cannot be read raises CurveDataError here
-    size, ratio = np.asarray(variants["size"]), np.asarray(variants["ratio"])
-    rated = np.asarray(variants["rated_torque"], dtype=float)
     rows, inverse, first = _pair_rows(cs, size, ratio)
     U = len(rows)
     driving = (np.abs(duty.speed) > 0) & (duty.duration > 0)
@@ -260,7 +263,7 @@ def operating_points(variants, duty: DutyCycle, ambient_temperature: float, *, s
     t = duty.duration[driving]
     R = ratio[first].astype(float)
     n = speed[None, :] * R[:, None]  # (U, P) the input speeds [r/min], as s·|n|·R per variant
-    T_eff = np.where(T[None, :] > 0, T[None, :], rated[first][:, None])  # η is taken at the rated torque where T = 0
+    T_eff = np.where(T[None, :] > 0, T[None, :], cs.rated_torque[rows][:, None])  # η at the rated torque where T = 0
     notes = np.full(U, "", dtype=object)
     for u in np.flatnonzero(~_inside(cs, rows, T, T_eff, n, temperature)):  # the public functions word the refusal
         notes[u] = _refusal(cs, rows[u], T, n[u], temperature, T_eff[u]) or ""
@@ -298,17 +301,33 @@ def _curve_cache(cs) -> list:
     return hit
 
 
+def _whole(name: str, value) -> np.ndarray:
+    """A 1-D array of whole numbers (a size or a ratio per variant), as int64."""
+    arr = np.atleast_1d(np.asarray(value))
+    if arr.ndim != 1 or arr.dtype.kind not in "iuf":
+        raise InvalidInputError(f"{name} must be a 1-D array of whole numbers, one per variant, got {arr.dtype} "
+                                f"of shape {arr.shape}")
+    if arr.dtype.kind == "f":
+        bad = ~np.isfinite(arr) | (arr != np.round(arr))
+        if bad.any():
+            k = int(np.flatnonzero(bad)[0])
+            raise InvalidInputError(f"{name} must be whole numbers, one per variant, got {float(arr[k])!r} at index {k}")
+    return arr.astype(np.int64)
+
+
 def _pair_rows(cs, size: np.ndarray, ratio: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The curve set's rows of the distinct (size, ratio) pairs, each variant's index into them, and
     the first variant of each pair (the models of a pair share their curves)."""
     found = _curve_cache(cs)[1]
-    key = (size.tobytes(), ratio.tobytes(), size.dtype.str, ratio.dtype.str)
+    key = (size.tobytes(), ratio.tobytes())  # int64 arrays of one length
     if key not in found:
         pairs = list(dict.fromkeys(zip(size.tolist(), ratio.tolist())))
         where = {p: i for i, p in enumerate(pairs)}
         inverse = np.array([where[p] for p in zip(size.tolist(), ratio.tolist())], dtype=np.intp)
         rows = np.array([cs.variant(int(s), int(r)) for s, r in pairs], dtype=np.intp)
         first = np.unique(inverse, return_index=True)[1] if len(inverse) else np.zeros(0, dtype=np.intp)
+        for arr in (rows, inverse, first):
+            arr.setflags(write=False)
         if len(found) > 64:
             found.clear()
         found[key] = (rows, inverse, first)
@@ -336,18 +355,17 @@ def _ranges(cs) -> np.ndarray:
 def _inside(cs, rows, T, T_eff, n, temperature: float) -> np.ndarray:
     """(U,) True where every point lies inside the curves the public functions check (the efficiency
     curves at every phase, Ke at α = T_eff / Tr < 1, the no-load curves at every phase if one has
-    T = 0, else at the highest speed): they cannot refuse it. False may still be inside (the temperature range is
-    that of every curve of the family): :func:`_refusal` decides."""
-    r = _ranges(cs)[:, rows]
-    with np.errstate(invalid="ignore"):
-        ok = (r[2] <= temperature) & (temperature <= r[3]) & (r[6] <= temperature) & (temperature <= r[7])
-        ok &= ((r[0][:, None] <= n) & (n <= r[1][:, None])).all(axis=1)
-        # the no-load curves: at every phase's speed when a phase has T = 0, else at the highest speed
-        idle = n if (T == 0).any() else n.max(axis=1, keepdims=True)
-        ok &= ((r[4][:, None] <= idle) & (idle <= r[5][:, None])).all(axis=1)
-        lo, hi = cs.ke.domain
-        alpha = T_eff / cs.rated_torque[rows][:, None]
-        ok &= ~((alpha < 1.0) & ((alpha < lo) | (alpha > hi))).any(axis=1)
+    T = 0, else at the highest speed): they cannot refuse it. False may still be inside (the
+    temperature range is the one every curve of the family covers): :func:`_refusal` decides."""
+    r = _ranges(cs)[:, rows]  # NaN compares False: a row without its curves is never inside
+    ok = (r[2] <= temperature) & (temperature <= r[3]) & (r[6] <= temperature) & (temperature <= r[7])
+    ok &= ((r[0][:, None] <= n) & (n <= r[1][:, None])).all(axis=1)
+    # the no-load curves: at every phase's speed when a phase has T = 0, else at the highest speed
+    idle = n if (T == 0).any() else n.max(axis=1, keepdims=True)
+    ok &= ((r[4][:, None] <= idle) & (idle <= r[5][:, None])).all(axis=1)
+    lo, hi = cs.ke.domain
+    alpha = T_eff / cs.rated_torque[rows][:, None]
+    ok &= ~((alpha < 1.0) & ((alpha < lo) | (alpha > hi))).any(axis=1)
     return ok
 
 

@@ -20,7 +20,7 @@ import pytest
 import csfmini
 from csfmini import DutyCycle
 from csfmini.catalog.variants import variant_arrays
-from csfmini.errors import CurveDataError, InvalidInputError, OutOfRangeError
+from csfmini.errors import CurveDataError, InvalidCodeError, InvalidInputError, OutOfRangeError
 from csfmini.formulas import efficiency
 from csfmini.sizing import selection
 from csfmini.sizing.selection import OPERATING_POINT_COLUMNS, operating_point, operating_points
@@ -28,6 +28,7 @@ from csfmini.sizing.selection import OPERATING_POINT_COLUMNS, operating_point, o
 FLOATS = OPERATING_POINT_COLUMNS[:5]
 EXACT = ("motor_torque_peak", "no_load_torque_at_max_speed", "power_loss_average")
 ROUNDED = ("efficiency_min", "efficiency_uncertainty")
+EVERY = (variant_arrays()["size"], variant_arrays()["ratio"])  #: the 39 variants' sizes and ratios
 
 
 def reference(i: int, duty: DutyCycle, temperature: float, sf: float) -> dict:
@@ -82,7 +83,7 @@ def assert_same(got: dict, want: list[dict], label: str) -> None:
 @pytest.mark.parametrize("name, temperature, sf", CASES)
 def test_every_variant_as_the_public_functions_give_it(name, temperature, sf):
     duty = DUTIES[name]
-    got = operating_points(variant_arrays(), duty, temperature, service_factor=sf)
+    got = operating_points(*EVERY, duty, temperature, service_factor=sf)
     want = [reference(i, duty, temperature, sf) for i in range(len(variant_arrays()["code"]))]
     assert_same(got, want, f"{name} at {temperature} °C, s = {sf}")
 
@@ -92,27 +93,27 @@ def test_the_cases_cover_numbers_nans_and_each_refusal():
     (input speed above and below the curves, a torque ratio off the Ke curve) on some variants."""
     notes, numbers = set(), 0
     for name, T, sf in CASES:
-        op = operating_points(variant_arrays(), DUTIES[name], T, service_factor=sf)
+        op = operating_points(*EVERY, DUTIES[name], T, service_factor=sf)
         numbers += int((~np.isnan(op["efficiency_min"])).sum())
         notes |= set(op["efficiency_note"]) - {""}
     assert numbers > 100
     assert any("got 6000.0" in n for n in notes) and any("got 150.0" in n for n in notes)
     assert any("torque_ratio of efficiency compensation coefficient" in n for n in notes)
-    op = operating_points(variant_arrays(), DUTIES["zero torque"], 20.0)
+    op = operating_points(*EVERY, DUTIES["zero torque"], 20.0)
     i = list(variant_arrays()["code"]).index("CSF-8-50-1U")
     # 1.2 N·m over R = 50 at 1250 r/min: larger than the 25 r/min phase's no-load torque
     assert op["motor_torque_peak"][i] == efficiency.input_torque(8, 50, 1.2, 750.0, 20.0)
 
 
 def test_a_temperature_outside_the_curves_is_nan_for_every_variant():
-    op = operating_points(variant_arrays(), DUTIES["inside"], 45.0)
+    op = operating_points(*EVERY, DUTIES["inside"], 45.0)
     assert np.isnan(op["efficiency_min"]).all() and (op["efficiency_source"] == "").all()
     assert all("ambient_temperature" in n and "got 45.0" in n for n in op["efficiency_note"])
 
 
 def test_operating_point_is_the_one_variant_case():
     duty, codes = DUTIES["six phases"], list(variant_arrays()["code"])
-    many = operating_points(variant_arrays(), duty, 20.0, service_factor=1.5)
+    many = operating_points(*EVERY, duty, 20.0, service_factor=1.5)
     for code in ("CSF-8-50-1U", "CSF-14-50-2XH-J", "CSF-8-100-2XH-F"):
         one = operating_point(code, duty, 20.0, service_factor=1.5)
         i = codes.index(code)
@@ -136,10 +137,10 @@ def test_a_subset_of_variants():
     spec = variant_arrays()
     keep = spec["model"] == "2XH-J"
     sub = {k: v[keep] for k, v in spec.items()}
-    got = operating_points(sub, DUTIES["six phases"], 20.0)
+    got = operating_points(sub["size"], sub["ratio"], DUTIES["six phases"], 20.0)
     want = [reference(i, DUTIES["six phases"], 20.0, 1.0) for i in np.flatnonzero(keep)]
     assert_same(got, want, "2XH-J")
-    empty = operating_points({k: v[:0] for k, v in spec.items()}, DUTIES["inside"], 20.0)
+    empty = operating_points([], [], DUTIES["inside"], 20.0)
     assert all(len(a) == 0 for a in empty.values())
 
 
@@ -158,7 +159,7 @@ def test_a_pair_whose_numbers_cannot_be_computed_is_nan_alone(monkeypatch):
 
     monkeypatch.setattr(efficiency, "input_torque_band", failing)
     duty = DUTIES["inside"]
-    got = operating_points(variant_arrays(), duty, 20.0)
+    got = operating_points(*EVERY, duty, 20.0)
     monkeypatch.undo()
     want = [reference(i, duty, 20.0, 1.0) for i in range(len(variant_arrays()["code"]))]
     hit = np.array([c.startswith("CSF-8-50-") for c in variant_arrays()["code"]])
@@ -172,16 +173,24 @@ def test_a_pair_whose_numbers_cannot_be_computed_is_nan_alone(monkeypatch):
 def test_a_missing_curve_folder_raises(monkeypatch):
     monkeypatch.setenv("CSFMINI_DATA", "/no/such/dir")
     with pytest.raises(CurveDataError, match="does not exist"):
-        operating_points(variant_arrays(), DUTIES["inside"], 20.0)
+        operating_points(*EVERY, DUTIES["inside"], 20.0)
 
 
 def test_bad_arguments_are_refused_by_name():
     with pytest.raises(InvalidInputError, match="ambient_temperature must be one number"):
-        operating_points(variant_arrays(), DUTIES["inside"], [20.0, 30.0])
+        operating_points(*EVERY, DUTIES["inside"], [20.0, 30.0])
     with pytest.raises(InvalidInputError, match="service_factor"):
-        operating_points(variant_arrays(), DUTIES["inside"], 20.0, service_factor=0.0)
+        operating_points(*EVERY, DUTIES["inside"], 20.0, service_factor=0.0)
     with pytest.raises(InvalidInputError, match="duty must be a DutyCycle"):
-        operating_points(variant_arrays(), "duty", 20.0)
+        operating_points(*EVERY, "duty", 20.0)
+    with pytest.raises(InvalidInputError, match="ratio must be whole numbers, one per variant, got 50.5 at index 1"):
+        operating_points([8, 8], [30, 50.5], DUTIES["inside"], 20.0)
+    with pytest.raises(InvalidInputError, match="size and ratio must have one entry per variant, got 2 sizes and 1 ratios"):
+        operating_points([8, 11], [30], DUTIES["inside"], 20.0)
+    with pytest.raises(InvalidInputError, match="size must be a 1-D array of whole numbers"):
+        operating_points([["8"]], [30], DUTIES["inside"], 20.0)
+    with pytest.raises(InvalidCodeError, match="ratio"):  # CSF-8 has no ratio 120: the catalog's refusal
+        operating_points([8], [120], DUTIES["inside"], 20.0)
     with pytest.raises(InvalidInputError, match="'CSF-8-50' is not a full ordering code"):
         operating_point("CSF-8-50", DUTIES["inside"], 20.0)
     assert selection.operating_points is operating_points
