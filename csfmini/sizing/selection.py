@@ -81,7 +81,8 @@ def select(duty: "Axis | DutyCycle", options: SelectionOptions | None = None, *,
         checks that have their data but not what they need, with the reason: with a ``motor``
         but no ``ambient_temperature`` (nor a fixed ``efficiency``) the motor torque checks are
         ``<NA>``, "not checked: ambient temperature". With ``ambient_temperature``, efficiency columns
-        from the curves (an estimate by default: see ``efficiency_source``); where a phase lies
+        from the curves (an estimate by default: see ``efficiency_source``), those of
+        :func:`operating_point` for every variant (:func:`operating_points`); where a phase lies
         outside the curves these are NaN and ``efficiency_note`` says why. ``attrs["assumptions"]``
         (when there are any): what the checks assumed (a typed phase's speed taken as its peak). With
         ``extrapolate_curves`` and a motor, ``motor_torque_basis`` says per variant whether its
