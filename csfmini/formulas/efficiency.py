@@ -13,13 +13,13 @@ compensation of the no-load torque ``data/DERIVATIONS.md#no-load-running-torque-
 Every public function checks its input and calls an unchecked vectorized kernel, which the
 selection and the motor code call directly on checked arrays:
 
-- ``_efficiency_kernel(cs, v, input_speed, ambient_temperature, uncertainty=True)``
-- ``_compensation_kernel(cs, torque_ratio, uncertainty=True)``
-- ``_compensated_kernel(efficiency, compensation_coefficient, torque_ratio)``
-- ``_load_efficiency_kernel(cs, v, input_speed, ambient_temperature, load_torque, uncertainty=True)``
+- ``efficiency_kernel(cs, v, input_speed, ambient_temperature, uncertainty=True)``
+- ``compensation_kernel(cs, torque_ratio, uncertainty=True)``
+- ``compensated_kernel(efficiency, compensation_coefficient, torque_ratio)``
+- ``load_efficiency_kernel(cs, v, input_speed, ambient_temperature, load_torque, uncertainty=True)``
 - ``no_load_kernel(cs, v, input_speed, ambient_temperature, uncertainty=True)``
-- ``_input_torque_kernel(cs, v, output_torque, input_speed, ambient_temperature, pessimistic=False)``
-- ``_input_power_kernel(...)``, ``_power_loss_kernel(...)`` (same arguments, no ``pessimistic``)
+- ``input_torque_kernel(cs, v, output_torque, input_speed, ambient_temperature, pessimistic=False)``
+- ``input_power_kernel(...)``, ``power_loss_kernel(...)`` (same arguments, no ``pessimistic``)
 
 ``cs`` is a :class:`CurveSet` (:func:`curve_set`: the curve data read once), ``v`` the variant row
 (:meth:`CurveSet.variant`, an int or an int array broadcast with the points); the point arrays
@@ -104,7 +104,7 @@ def _ke_rule(compensation_coefficient, torque_ratio, out=None, w: BlockBuffers |
     return out
 
 
-def _compensated_kernel(efficiency, compensation_coefficient, torque_ratio, out=None, ke_out=None, w: BlockBuffers | None = None):
+def compensated_kernel(efficiency, compensation_coefficient, torque_ratio, out=None, ke_out=None, w: BlockBuffers | None = None):
     """η = Ke · η_R for α < 1, η_R for α >= 1: the one implementation of the rule (unchecked).
 
     ``ke_out`` receives the Ke applied (the rule's); ``out`` the efficiency (either may be an input)."""
@@ -142,7 +142,7 @@ def compensated_efficiency(efficiency, compensation_coefficient, torque_ratio):
                   "(fraction)", 0.0, 1.0)
     a = as_array("torque_ratio", torque_ratio, "1", "nonnegative")
     eta, Ke, a = broadcast(efficiency=eta, compensation_coefficient=Ke, torque_ratio=a)
-    return result(_compensated_kernel(eta, Ke, a))
+    return result(compensated_kernel(eta, Ke, a))
 
 
 # -- the curve data, read once -------------------------------------------------------------------------
@@ -347,7 +347,7 @@ def _load_efficiency_block(cs: CurveSet, v, n, temp, T, w: BlockBuffers, value, 
         uke *= below
         uke *= value
         uke *= uke
-    _compensated_kernel(value, ke, alpha, out=value, ke_out=ke, w=w)
+    compensated_kernel(value, ke, alpha, out=value, ke_out=ke, w=w)
     if u is not None:  # hypot(u_R Ke, η_R u_Ke)
         u *= ke
         u *= u
@@ -433,13 +433,13 @@ def _run(block, cs: CurveSet, v, arrays, outputs: int, **kw) -> list[np.ndarray]
     return outs
 
 
-def _efficiency_kernel(cs: CurveSet, v, input_speed, ambient_temperature, uncertainty: bool = True):
+def efficiency_kernel(cs: CurveSet, v, input_speed, ambient_temperature, uncertainty: bool = True):
     """(η_R, u or None) at rated torque, fractions."""
     out = _run(_efficiency_block, cs, v, (input_speed, ambient_temperature), 1 + uncertainty)
     return out[0], (out[1] if uncertainty else None)
 
 
-def _compensation_kernel(cs: CurveSet, torque_ratio, uncertainty: bool = True):
+def compensation_kernel(cs: CurveSet, torque_ratio, uncertainty: bool = True):
     """(Ke, u or None) at α: the curve below α = 1, Ke = 1 and u = 0 from α = 1 on."""
     size = torque_ratio.size
     ke, u = np.empty(size), (np.empty(size) if uncertainty else None)
@@ -449,7 +449,7 @@ def _compensation_kernel(cs: CurveSet, torque_ratio, uncertainty: bool = True):
     return ke, u
 
 
-def _load_efficiency_kernel(cs: CurveSet, v, input_speed, ambient_temperature, load_torque, uncertainty: bool = True):
+def load_efficiency_kernel(cs: CurveSet, v, input_speed, ambient_temperature, load_torque, uncertainty: bool = True):
     """(η, u or None) at load torques >= 0: the curve value × Ke(α), u = hypot(u_R Ke, η_R u_Ke)."""
     out = _run(_load_efficiency_block, cs, v, (input_speed, ambient_temperature, load_torque), 1 + uncertainty)
     return out[0], (out[1] if uncertainty else None)
@@ -461,24 +461,24 @@ def no_load_kernel(cs: CurveSet, v, input_speed, ambient_temperature, uncertaint
     return out[0], (out[1] if uncertainty else None)
 
 
-def _input_torque_kernel(cs: CurveSet, v, output_torque, input_speed, ambient_temperature, pessimistic: bool = False):
+def input_torque_kernel(cs: CurveSet, v, output_torque, input_speed, ambient_temperature, pessimistic: bool = False):
     """|T| / (R η) where T > 0, the no-load running torque where T = 0 [N·m]; pessimistic: η − u, T_nl + u."""
     return _run(_input_torque_block, cs, v, (output_torque, input_speed, ambient_temperature), 1, pessimistic=pessimistic)[0]
 
 
 def input_torque_band(cs: CurveSet, v, output_torque, input_speed, ambient_temperature):
     """(nominal, pessimistic) input torque [N·m] from one evaluation of the curves and their
-    uncertainty: the two ends of :func:`_input_torque_kernel` (the motor figures use both)."""
+    uncertainty: the two ends of :func:`input_torque_kernel` (the motor figures use both)."""
     nominal, pessimistic = _run(_input_torque_block, cs, v, (output_torque, input_speed, ambient_temperature), 2)
     return nominal, pessimistic
 
 
-def _input_power_kernel(cs: CurveSet, v, output_torque, input_speed, ambient_temperature, pessimistic: bool = False):
+def input_power_kernel(cs: CurveSet, v, output_torque, input_speed, ambient_temperature, pessimistic: bool = False):
     """Input torque × input speed [W]."""
     return _run(_input_power_block, cs, v, (output_torque, input_speed, ambient_temperature), 1, pessimistic=pessimistic)[0]
 
 
-def _power_loss_kernel(cs: CurveSet, v, output_torque, input_speed, ambient_temperature, pessimistic: bool = False):
+def power_loss_kernel(cs: CurveSet, v, output_torque, input_speed, ambient_temperature, pessimistic: bool = False):
     """Input power − output power [W]."""
     return _run(_power_loss_block, cs, v, (output_torque, input_speed, ambient_temperature), 1, pessimistic=pessimistic)[0]
 
@@ -564,7 +564,7 @@ def efficiency_at_rated_torque(size: int, ratio: int, input_speed, ambient_tempe
     """
     cs, v, shape, (n, temp) = _prepare(size, ratio, input_speed, ambient_temperature, data_dir)
     cs.efficiency_family(v)._check(n, temp)
-    eta, u = _efficiency_kernel(cs, v, n, temp)
+    eta, u = efficiency_kernel(cs, v, n, temp)
     return CurveValue(_shaped(eta, shape), _shaped(u, shape), cs.source_of(0, v))
 
 
@@ -594,7 +594,7 @@ def compensation_coefficient(torque_ratio, *, data_dir=None) -> CurveValue:
     if below.any():
         cs.ke._check(a[below])
     shape = a.shape
-    ke, u = _compensation_kernel(cs, np.ascontiguousarray(a).ravel())
+    ke, u = compensation_kernel(cs, np.ascontiguousarray(a).ravel())
     return CurveValue(_shaped(ke, shape), _shaped(u, shape), cs.sources[1])
 
 
@@ -637,7 +637,7 @@ def load_efficiency(size: int, ratio: int, input_speed, ambient_temperature, loa
     cs, v, shape, (n, temp, T) = _prepare(size, ratio, input_speed, ambient_temperature, data_dir, load_torque=load_torque)
     cs.efficiency_family(v)._check(n, temp)
     _check_ke(cs, T, v)
-    value, u = _load_efficiency_kernel(cs, v, n, temp, T, uncertainty=as_bool("uncertainty", uncertainty))
+    value, u = load_efficiency_kernel(cs, v, n, temp, T, uncertainty=as_bool("uncertainty", uncertainty))
     return CurveValue(_shaped(value, shape), None if u is None else _shaped(u, shape), cs.efficiency_source(v))
 
 
@@ -722,7 +722,7 @@ def input_torque(size: int, ratio: int, output_torque, input_speed, ambient_temp
         _check_ke(cs, T if every else T[loaded], v)
     if not every:
         n = _check_curves(cs.no_load_family(v), n, temp, low_speed)
-    return _shaped(_input_torque_kernel(cs, v, T, n, temp, pessimistic), shape)
+    return _shaped(input_torque_kernel(cs, v, T, n, temp, pessimistic), shape)
 
 
 def _power_inputs(size, ratio, output_torque, input_speed, ambient_temperature, data_dir):
@@ -766,7 +766,7 @@ def input_power(size: int, ratio: int, output_torque, input_speed, ambient_tempe
     2.747
     """
     cs, v, shape, n, temp, T = _power_inputs(size, ratio, output_torque, input_speed, ambient_temperature, data_dir)
-    return _shaped(_input_power_kernel(cs, v, T, n, temp), shape)
+    return _shaped(input_power_kernel(cs, v, T, n, temp), shape)
 
 
 @guarded
@@ -797,7 +797,7 @@ def power_loss(size: int, ratio: int, output_torque, input_speed, ambient_temper
     0.652
     """
     cs, v, shape, n, temp, T = _power_inputs(size, ratio, output_torque, input_speed, ambient_temperature, data_dir)
-    return _shaped(_power_loss_kernel(cs, v, T, n, temp), shape)
+    return _shaped(power_loss_kernel(cs, v, T, n, temp), shape)
 
 
 def curve_ranges(data_dir=None) -> dict[str, tuple[float, float]]:

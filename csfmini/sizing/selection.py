@@ -30,7 +30,6 @@ from .duty import DutyCycle
 from ..catalog.variants import variant_arrays
 from ..formulas import efficiency as _efficiency
 from ..errors import CurveDataError, InvalidInputError, OutOfRangeError
-from ..units import RPM
 from .motor import Motor, drive_inertia_ratio_kernel, motor_torque_parts
 from .options import REFERENCE_TEMPERATURE, SelectionOptions
 
@@ -389,35 +388,25 @@ def _refusal(cs, v, T, n, temperature: float, T_eff) -> str | None:
     return None
 
 
-#: relative difference of two efficiencies recovered from the input torque (a few ulp each) within which
-#: they are one efficiency
-_TIE = 16 * np.finfo(float).eps
-
-
 def _points(cs, rows, R, T, T_eff, n, t, temperature: float, cycle_time: float) -> np.ndarray:
     """(5, U) efficiency_min, its uncertainty, motor_torque_peak, no_load_torque_at_max_speed and
-    power_loss_average of U (size, ratio) rows whose points lie inside the curves, from one call of
-    ``input_torque_band`` (the duty's torques, then T_eff) and one of ``no_load_kernel``, with the
+    power_loss_average of U (size, ratio) rows whose points lie inside the curves: the kernels of
+    the public functions (load efficiency at T_eff, input torque and power loss at the duty's
+    torques, no-load torque at the top speed), each called once for all rows, with the
     floating-point traps of the public functions on."""
     U, P = n.shape
     if not U:
         return np.empty((5, 0))
     with np.errstate(over="raise", invalid="raise", divide="raise", under="ignore"):
-        TT = np.broadcast_to(T[None, :], (U, P))
+        TT = np.ascontiguousarray(np.broadcast_to(T[None, :], (U, P))).ravel()
         v = np.repeat(rows, P)
-        nominal, pessimistic = _efficiency.input_torque_band(cs, np.concatenate([v, v]), np.concatenate([TT.ravel(), T_eff.ravel()]),
-                                                             np.concatenate([n.ravel(), n.ravel()]), np.full(2 * U * P, temperature))
-        motor = nominal[:U * P].reshape(U, P)
-        Rc = R[:, None]
-        eta = T_eff / (Rc * nominal[U * P:].reshape(U, P))  # T_in = T / (R η)
-        unc = eta - T_eff / (Rc * pessimistic[U * P:].reshape(U, P))  # T_pess = T / (R (η − u))
-        loss = (motor - TT / Rc) * n * RPM  # input power − output power [W]
+        nn, temp = n.ravel(), np.full(U * P, temperature)
+        eta, unc = (q.reshape(U, P) for q in _efficiency.load_efficiency_kernel(cs, v, nn, temp, T_eff.ravel()))
+        motor = _efficiency.input_torque_kernel(cs, v, TT, nn, temp).reshape(U, P)
+        loss = _efficiency.power_loss_kernel(cs, v, TT, nn, temp).reshape(U, P)
         idle, _ = _efficiency.no_load_kernel(cs, rows, n.max(axis=1), np.full(U, temperature), True)
-        # the uncertainty of the first phase at the lowest efficiency; η recovered from T_in differs from the
-        # curves' by a few ulp, so phases of one efficiency (Ke = 1 from some α < 1 on) stay tied within _TIE
-        low = eta.min(axis=1)
-        worst = (eta <= low[:, None] * (1.0 + _TIE)).argmax(axis=1)
-        return np.stack([low, unc[np.arange(U), worst], motor.max(axis=1), idle,
+        worst = eta.argmin(axis=1)  # the uncertainty of the first phase at the lowest efficiency
+        return np.stack([eta[np.arange(U), worst], unc[np.arange(U), worst], motor.max(axis=1), idle,
                          (loss * t).sum(axis=1) / cycle_time])
 
 

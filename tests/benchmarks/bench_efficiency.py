@@ -32,6 +32,6 @@ def benchmarks(rng: np.random.Generator) -> list[tuple[str, float, float]]:
         "no_load_running_torque": lambda: efficiency.no_load_running_torque(8, 100, n, t),
         "input_torque": lambda: efficiency.input_torque(8, 100, T, n, t),
         "input_torque, pessimistic": lambda: efficiency.input_torque(8, 100, T, n, t, pessimistic=True),
-        "_load_efficiency_kernel (checked inputs)": lambda: efficiency._load_efficiency_kernel(cs, v, n, t, T),
+        "load_efficiency_kernel (checked inputs)": lambda: efficiency.load_efficiency_kernel(cs, v, n, t, T),
     }
     return [(f"efficiency {name}: 1e6 points", median_time(fn, 7), TARGET) for name, fn in cases.items()]

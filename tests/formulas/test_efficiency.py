@@ -237,7 +237,7 @@ def test_user_data_narrower_and_partial(tmp_path):
     with pytest.raises(OutOfRangeError, match=r"ambient_temperature of efficiency of CSF-8-100 must lie in \[0, 30\]"):
         eff.load_efficiency(8, 100, 1500.0, 35.0, 2.0, data_dir=tmp_path)
     cs = eff.curve_set(tmp_path)
-    both, _ = eff._load_efficiency_kernel(cs, np.array([cs.variant(8, 100), cs.variant(8, 50)]), np.full(2, 1500.0),
+    both, _ = eff.load_efficiency_kernel(cs, np.array([cs.variant(8, 100), cs.variant(8, 50)]), np.full(2, 1500.0),
                                           np.full(2, 20.0), np.full(2, 2.0))
     assert both[1] == shipped.value and both[0] == pytest.approx(0.50 * float(eff.compensation_coefficient(2.0 / 2.4).value))
 
@@ -267,8 +267,8 @@ def test_kernels_over_many_variants_match_one_at_a_time():
     n, t = rng.uniform(500, 3500, v.size), rng.uniform(-10, 40, v.size)
     T = cs.rated_torque[v] * rng.uniform(0.2, 1.5, v.size)
     T[::7] = 0.0
-    value, u = eff._load_efficiency_kernel(cs, v, n, t, np.where(T > 0, T, cs.rated_torque[v]))
-    torque = eff._input_torque_kernel(cs, v, T, n, t, True)
+    value, u = eff.load_efficiency_kernel(cs, v, n, t, np.where(T > 0, T, cs.rated_torque[v]))
+    torque = eff.input_torque_kernel(cs, v, T, n, t, True)
     for k in range(0, v.size, 13):
         s, r = cs.pairs[v[k]]
         one = eff.load_efficiency(s, r, n[k], t[k], T[k] if T[k] > 0 else cs.rated_torque[v[k]])
@@ -277,7 +277,7 @@ def test_kernels_over_many_variants_match_one_at_a_time():
     nl, unl = eff.no_load_kernel(cs, v, n, t)
     k = 100
     assert nl[k] == pytest.approx(eff.no_load_running_torque(*cs.pairs[v[k]], n[k], t[k]).value, rel=1e-14)
-    P = eff._power_loss_kernel(cs, v, T, n, t)
+    P = eff.power_loss_kernel(cs, v, T, n, t)
     assert P[5] == pytest.approx(eff.power_loss(*cs.pairs[v[5]], T[5], n[5], t[5]), rel=1e-12)
 
 

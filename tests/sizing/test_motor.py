@@ -89,8 +89,8 @@ def test_one_input_torque_kernel_gives_both_ends():
     n = np.array([2000.0, 1000.0, 3000.0, 1000.0, 3500.0])
     temp = np.full(5, 20.0)
     nominal, pessimistic = efficiency.input_torque_band(cs, np.full(5, v), T, n, temp)
-    np.testing.assert_allclose(nominal, efficiency._input_torque_kernel(cs, v, T, n, temp), rtol=1e-15)
-    np.testing.assert_allclose(pessimistic, efficiency._input_torque_kernel(cs, v, T, n, temp, pessimistic=True),
+    np.testing.assert_allclose(nominal, efficiency.input_torque_kernel(cs, v, T, n, temp), rtol=1e-15)
+    np.testing.assert_allclose(pessimistic, efficiency.input_torque_kernel(cs, v, T, n, temp, pessimistic=True),
                                rtol=1e-15)
     np.testing.assert_allclose(nominal, efficiency.input_torque(14, 50, T, n, 20.0), rtol=1e-12)
     assert (pessimistic > nominal).all()

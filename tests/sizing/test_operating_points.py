@@ -6,10 +6,8 @@ for one variant (load_efficiency, input_torque, power_loss, no_load_running_torq
 duty's driving phases, speed != 0 and duration > 0, torques and speeds times the service factor;
 NaN and the refusal's text where one of them refuses a phase outside the curves).
 
-The motor torque, the no-load torque and the loss come out of the same kernel operations in the
-same order: equal to the last bit. The efficiency and its uncertainty are recovered from the input
-torque band (η = T / (R·T_in), u = η − T / (R·T_pess)): equal to float rounding, 1e-12 relative
-(a few ulp of η, and of η over u for the uncertainty, about 1e-14).
+Every column comes out of the public functions' own kernels (load_efficiency_kernel,
+input_torque_kernel, power_loss_kernel, no_load_kernel) on the same points: equal to the last bit.
 """
 
 from __future__ import annotations
@@ -26,8 +24,7 @@ from csfmini.sizing import selection
 from csfmini.sizing.selection import OPERATING_POINT_COLUMNS, operating_point, operating_points
 
 FLOATS = OPERATING_POINT_COLUMNS[:5]
-EXACT = ("motor_torque_peak", "no_load_torque_at_max_speed", "power_loss_average")
-ROUNDED = ("efficiency_min", "efficiency_uncertainty")
+EXACT = FLOATS
 EVERY = (variant_arrays()["size"], variant_arrays()["ratio"])  #: the 39 variants' sizes and ratios
 
 
@@ -145,19 +142,19 @@ def test_a_subset_of_variants():
 
 
 def test_a_pair_whose_numbers_cannot_be_computed_is_nan_alone(monkeypatch):
-    """A refusal inside the evaluation (the band's "efficiency minus its uncertainty is <= 0", for
-    user curves with a large uncertainty) falls back to one (size, ratio) at a time: only that
-    pair's variants are NaN, with the refusal as their note."""
+    """A refusal inside the evaluation (a kernel that refuses a point the range checks passed, e.g.
+    user curves whose values overflow) falls back to one (size, ratio) at a time: only that pair's
+    variants are NaN, with the refusal as their note."""
     cs = efficiency.curve_set()
     bad = cs.variant(8, 50)
-    band = efficiency.input_torque_band
+    kernel = efficiency.input_torque_kernel
 
-    def failing(cs_, v, *args):
+    def failing(cs_, v, *args, **kw):
         if (np.asarray(v) == bad).any():
             raise OutOfRangeError("the efficiency minus its uncertainty is <= 0 at some point")
-        return band(cs_, v, *args)
+        return kernel(cs_, v, *args, **kw)
 
-    monkeypatch.setattr(efficiency, "input_torque_band", failing)
+    monkeypatch.setattr(efficiency, "input_torque_kernel", failing)
     duty = DUTIES["inside"]
     got = operating_points(*EVERY, duty, 20.0)
     monkeypatch.undo()
