@@ -320,7 +320,8 @@ def _pair_rows(cs, size: np.ndarray, ratio: np.ndarray) -> tuple[np.ndarray, np.
     the first variant of each pair (the models of a pair share their curves)."""
     found = _curve_cache(cs)[1]
     key = (size.tobytes(), ratio.tobytes())  # int64 arrays of one length
-    if key not in found:
+    hit = found.get(key)  # kept in a local: another thread may clear the cache between two lookups
+    if hit is None:
         pairs = list(dict.fromkeys(zip(size.tolist(), ratio.tolist())))
         where = {p: i for i, p in enumerate(pairs)}
         inverse = np.array([where[p] for p in zip(size.tolist(), ratio.tolist())], dtype=np.intp)
@@ -330,8 +331,8 @@ def _pair_rows(cs, size: np.ndarray, ratio: np.ndarray) -> tuple[np.ndarray, np.
             arr.setflags(write=False)
         if len(found) > 64:
             found.clear()
-        found[key] = (rows, inverse, first)
-    return found[key]
+        hit = found[key] = (rows, inverse, first)
+    return hit
 
 
 def _ranges(cs) -> np.ndarray:
