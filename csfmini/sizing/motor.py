@@ -199,6 +199,10 @@ def _temperature(ambient_temperature) -> float:
     return as_temperature("ambient_temperature", ambient_temperature)
 
 
+#: the most (variant, phase) values :func:`motor_figures` holds per array at once (2**18: 2 MB a float
+#: array); a longer duty is taken a few variants at a time, with the same figures
+BLOCK_ELEMENTS = 2 ** 18
+
 #: the extension above the curves' top input speed widens the no-load part of the band by this factor
 EXTRAPOLATION_WIDENING = 2.0
 
@@ -221,7 +225,7 @@ def _gear_input_torque(size, ratio, torque, input_speed, duration, efficiency, a
         with np.errstate(over="ignore"):
             out = np.broadcast_to(T[None, :] / (R * efficiency), (V, P))
         _finite("gear input torque |T| / (R·η)", out)
-        return out, out, [f"fixed efficiency {efficiency:g}, no no-load running torque"] * V
+        return out, out, np.zeros((V, 6)), _FixedNote(f"fixed efficiency {efficiency:g}, no no-load running torque")
     entry = _curves(data_dir)
     cs, ranges, a_min, _ = entry
     lo, hi = ranges["input_speed"]
@@ -254,40 +258,63 @@ def _gear_input_torque(size, ratio, torque, input_speed, duration, efficiency, a
     else:
         nominal[above] = np.nan
         pessimistic[above] = np.nan
-    source = cs.efficiency_source()
     live = duration > 0
     live_above, dead_above = above & live, above & ~live
-    keys = list(zip(live_above.any(axis=1).tolist(), below.any(axis=1).tolist(), light.any(axis=1).tolist(),
-                    np.where(live_above, n, 0.0).max(axis=1).tolist(), dead_above.any(axis=1).tolist(),
-                    np.where(dead_above, n, 0.0).max(axis=1).tolist()))
-    made = {}
-    for key in set(keys):
-        parts = [f"efficiency and no-load torque from the curves ({source}) at the phases' average input speeds; "
-                 "pessimistic: efficiency - u, no-load torque + u"]
-        if key[0] and extrapolate:
-            parts.append(f"input speed {key[3]:.0f} r/min is above the curves' {hi:g} r/min: motor torque "
-                         f"extrapolated (the torque at {hi:g} r/min plus the no-load torque growing in proportion to "
-                         f"speed, its uncertainty x{EXTRAPOLATION_WIDENING:g}; extrapolate_curves=True)")
-        elif key[0]:
-            parts.append(f"input speed {key[3]:.0f} r/min is above the curves' {hi:g} r/min (their input speed range "
-                         f"is {lo:g}-{hi:g} r/min): motor torque unavailable (NaN); extrapolate_curves=True "
-                         "extends the curves conservatively")
-        if key[4]:
-            parts.append(f"phases of 0 s at input speeds above the curves' input speed range {lo:g}-{hi:g} r/min "
-                         f"(up to {key[5]:.0f} r/min) have no motor torque and are left out of the rms and peak torque")
-        if key[1]:
-            parts.append(f"input speeds below {lo:g} r/min taken at {lo:g} r/min (conservative)")
-        if key[2]:
-            parts.append(f"output torques below {a_min:g} x rated torque (below the Ke curve) taken as the larger of "
-                         f"the input torque at {a_min:g} x rated and the no-load running torque (conservative)")
-        made[key] = "; ".join(parts)
-    notes = [made[key] for key in keys]
-    return nominal, pessimistic, notes
+    keys = np.stack([live_above.any(axis=1), below.any(axis=1), light.any(axis=1), np.where(live_above, n, 0.0).max(axis=1),
+                     dead_above.any(axis=1), np.where(dead_above, n, 0.0).max(axis=1)], axis=1).astype(float)
+    return nominal, pessimistic, keys, _CurveNotes(cs.efficiency_source(), lo, hi, a_min, extrapolate)
+
+
+class _CurveNotes:
+    """The note of each variant from its keys (a phase lasting above the curves and the largest
+    such speed, a phase below them, a light load, a phase of 0 s above them and its speed): the
+    keys of blocks of phases combine by their maximum (flags are 0 or 1), so a long duty taken a
+    block at a time gets the note of the whole."""
+
+    def __init__(self, source, lo, hi, a_min, extrapolate):
+        self.source, self.lo, self.hi, self.a_min, self.extrapolate = source, lo, hi, a_min, extrapolate
+
+    def __call__(self, keys: np.ndarray) -> list[str]:
+        source, lo, hi, a_min, extrapolate = self.source, self.lo, self.hi, self.a_min, self.extrapolate
+        rows = [tuple(bool(x) if i in (0, 1, 2, 4) else float(x) for i, x in enumerate(row)) for row in keys.tolist()]
+        made = {}
+        for key in set(rows):
+            parts = [f"efficiency and no-load torque from the curves ({source}) at the phases' average input speeds; "
+                     "pessimistic: efficiency - u, no-load torque + u"]
+            if key[0] and extrapolate:
+                parts.append(f"input speed {key[3]:.0f} r/min is above the curves' {hi:g} r/min: motor torque "
+                             f"extrapolated (the torque at {hi:g} r/min plus the no-load torque growing in proportion to "
+                             f"speed, its uncertainty x{EXTRAPOLATION_WIDENING:g}; extrapolate_curves=True)")
+            elif key[0]:
+                parts.append(f"input speed {key[3]:.0f} r/min is above the curves' {hi:g} r/min (their input speed range "
+                             f"is {lo:g}-{hi:g} r/min): motor torque unavailable (NaN); extrapolate_curves=True "
+                             "extends the curves conservatively")
+            if key[4]:
+                parts.append(f"phases of 0 s at input speeds above the curves' input speed range {lo:g}-{hi:g} r/min "
+                             f"(up to {key[5]:.0f} r/min) have no motor torque and are left out of the rms and peak torque")
+            if key[1]:
+                parts.append(f"input speeds below {lo:g} r/min taken at {lo:g} r/min (conservative)")
+            if key[2]:
+                parts.append(f"output torques below {a_min:g} x rated torque (below the Ke curve) taken as the larger of "
+                             f"the input torque at {a_min:g} x rated and the no-load running torque (conservative)")
+            made[key] = "; ".join(parts)
+        return [made[key] for key in rows]
+
+
+class _FixedNote:
+    """The note of a fixed efficiency: one text, whatever the keys."""
+
+    def __init__(self, text: str):
+        self.text = text
+
+    def __call__(self, keys: np.ndarray) -> list[str]:
+        return [self.text] * len(keys)
 
 
 def _kernel(size, ratio, gear_inertia, torque, speed, duration, acceleration, motor_inertia, efficiency,
             ambient_temperature, data_dir, extrapolate=False):
-    """Validated arrays -> (motor speed, nominal torque, pessimistic torque) of shape (V, P), peak speeds, notes."""
+    """Validated arrays -> (motor speed, nominal torque, pessimistic torque) of shape (V, P), peak speeds,
+    the note keys (V, 6) and the function that words them."""
     R = ratio.astype(float)[:, None]
     with np.errstate(over="ignore", invalid="ignore"):
         n_in = speed[None, :] * R
@@ -296,14 +323,14 @@ def _kernel(size, ratio, gear_inertia, torque, speed, duration, acceleration, mo
         # the largest speed within a phase of constant acceleration: its average + |α| t / 2 (motion.phase_peak_speed)
         peak_speed = phase_peak_speed_kernel(speed, duration, acceleration)[None, :] * R
     _finite("motor speed or inertia torque", n_in, inertial, peak_speed)
-    Tg, Tg_p, notes = _gear_input_torque(size, ratio, torque, n_in, duration, efficiency, ambient_temperature, data_dir,
+    Tg, Tg_p, keys, describe = _gear_input_torque(size, ratio, torque, n_in, duration, efficiency, ambient_temperature, data_dir,
                                          extrapolate)
     s = np.where(torque != 0, np.sign(torque), np.where(speed != 0, np.sign(speed), 1.0))[None, :]
     with np.errstate(over="ignore", invalid="ignore"):
         Tm = s * Tg + inertial
         Tm_p = s * Tg_p + inertial
     _finite("motor torque", np.where(np.isnan(Tg), 0.0, Tm), np.where(np.isnan(Tg_p), 0.0, Tm_p))
-    return n_in, Tm, Tm_p, peak_speed, notes
+    return n_in, Tm, Tm_p, peak_speed, keys, describe
 
 
 def motor_torque_parts(size, ratio, gear_inertia, torque, speed, duration, acceleration, *, efficiency=None,
@@ -356,10 +383,10 @@ def motor_torque_parts(size, ratio, gear_inertia, torque, speed, duration, accel
     J = _variant_array("gear_inertia", gear_inertia, "kg*m^2", V, "nonnegative")
     eta = _validated_efficiency(efficiency)
     _check_variants(tuple(size.tolist()), tuple(ratio.tolist()))
-    n_in, Tm, Tm_p, peak_speed, notes = _kernel(size, ratio, J, T, n, t, a, np.zeros(V), eta, ambient_temperature,
+    n_in, Tm, Tm_p, peak_speed, keys, describe = _kernel(size, ratio, J, T, n, t, a, np.zeros(V), eta, ambient_temperature,
                                                 data_dir, as_bool("extrapolate_curves", extrapolate_curves))
     return {"gear_torque": Tm, "gear_torque_pessimistic": Tm_p, "input_acceleration": a[None, :] * ratio[:, None],
-            "motor_speed": n_in, "peak_speed": peak_speed, "note": notes}
+            "motor_speed": n_in, "peak_speed": peak_speed, "note": describe(keys)}
 
 
 def _finite(what: str, *arrays) -> None:
@@ -370,24 +397,55 @@ def _finite(what: str, *arrays) -> None:
                                     "accelerations and inertias of a real machine")
 
 
-def _figures(Tm, Tm_p, peak_speed, duration) -> dict[str, np.ndarray]:
-    """rms, peak torque and top speed of (V, P) phase arrays. A phase of 0 s whose torque is
+def _figure_parts(Tm, Tm_p, peak_speed, duration) -> dict[str, np.ndarray]:
+    """The sums and peaks of (V, P) phase arrays that the figures reduce to, per variant: Σ T²·t
+    and max |T| of the nominal and pessimistic motor torques, and the top speed; parts of two
+    blocks of phases combine by sum and max (:func:`_combined`). A phase of 0 s whose torque is
     unavailable (NaN: above the curves' speeds) is left out of the torques: it lasts no time, so
     it neither adds to the rms nor loads the motor; its speed still counts for the top speed."""
-    total = duration.sum()
     out = {}
     for suffix, T in (("", Tm), ("_pessimistic", Tm_p)):
         T = np.where((duration > 0) | ~np.isnan(T), T, 0.0)
         with np.errstate(over="ignore", under="ignore", invalid="ignore"):
             square = T * T * duration
-            rms = np.sqrt(square.sum(axis=-1) / total)
-        if (np.isfinite(T) & ~np.isfinite(square)).any() or np.isinf(rms).any() or not np.isfinite(total):
+            total = square.sum(axis=-1)
+        if (np.isfinite(T) & ~np.isfinite(square)).any() or np.isinf(total).any():
+            raise InvalidInputError("the rms motor torque overflows (is not finite): give the torques and durations "
+                                    "of a real machine")
+        out["square" + suffix] = total
+        out["peak_torque" + suffix] = np.abs(T).max(axis=-1)
+    out["max_speed"] = peak_speed.max(axis=-1)
+    return out
+
+
+def _combined(a: dict | None, b: dict) -> dict:
+    """Figure parts of two blocks of phases as one: sums add, peaks take the larger (NaN stays NaN)."""
+    if a is None:
+        return b
+    return {k: (a[k] + b[k]) if k.startswith("square") else np.maximum(a[k], b[k]) for k in b}
+
+
+def _figures_of(parts: dict, cycle_time: float) -> dict[str, np.ndarray]:
+    """rms, peak torque and top speed from the parts of every phase: rms = √(Σ T²·t / cycle time)."""
+    if not np.isfinite(cycle_time):
+        raise InvalidInputError("the rms motor torque overflows (is not finite): give the torques and durations "
+                                "of a real machine")
+    out = {}
+    for suffix in ("", "_pessimistic"):
+        with np.errstate(over="ignore", under="ignore", invalid="ignore"):
+            rms = np.sqrt(parts["square" + suffix] / cycle_time)
+        if np.isinf(rms).any():
             raise InvalidInputError("the rms motor torque overflows (is not finite): give the torques and durations "
                                     "of a real machine")
         out["rms_torque" + suffix] = rms
-        out["peak_torque" + suffix] = np.abs(T).max(axis=-1)
-        out["max_speed" + suffix] = peak_speed.max(axis=-1)
+        out["peak_torque" + suffix] = parts["peak_torque" + suffix]
+        out["max_speed" + suffix] = parts["max_speed"]
     return out
+
+
+def _figures(Tm, Tm_p, peak_speed, duration) -> dict[str, np.ndarray]:
+    """rms, peak torque and top speed of (V, P) phase arrays (see :func:`_figure_parts`)."""
+    return _figures_of(_figure_parts(Tm, Tm_p, peak_speed, duration), duration.sum())
 
 
 def _validated_efficiency(efficiency):
@@ -483,14 +541,39 @@ def motor_figures(size, ratio, gear_inertia, torque, speed, duration, accelerati
     Jm = _variant_array("motor_inertia", motor_inertia, "kg*m^2", V, "nonnegative")
     eta = _validated_efficiency(efficiency)
     _check_variants(tuple(size.tolist()), tuple(ratio.tolist()))
-    _, Tm, Tm_p, top, notes = _kernel(size, ratio, J, T, n, t, a, Jm, eta, ambient_temperature, data_dir,
-                                      as_bool("extrapolate_curves", extrapolate_curves))
+    extrapolate = as_bool("extrapolate_curves", extrapolate_curves)
+    typed = None
     if peak_speed is not None:
         typed = np.abs(_phase_array("peak_speed", peak_speed, "r/min"))
         if typed.shape != n.shape:
             raise InvalidInputError(f"peak_speed needs one value per phase ({len(n)}), got {typed.shape[0]}")
-        top = np.maximum(top, typed[None, :] * ratio.astype(float)[:, None])
-    out: dict[str, Any] = _figures(Tm, Tm_p, top, t)
+    # blocks of whole (size, ratio) pairs (the models of a pair share one evaluation of the curves)
+    # and of phases, each at most BLOCK_ELEMENTS (variant, phase) values: the (V, P) arrays of a long
+    # duty stay bounded in memory; each variant's figures are its own row, and the sums and peaks of
+    # blocks of phases combine (_combined), so blocks change no figure (a sum over blocks of phases may
+    # differ from one sum over all in the last bit)
+    pair = np.unique(np.stack([size, ratio]), axis=1, return_inverse=True)[1].ravel() if V else np.zeros(0, int)
+    models = int(np.bincount(pair).max()) if V else 1
+    per_block = max(1, BLOCK_ELEMENTS // max(len(n) * models, 1))
+    variant_blocks = ([np.flatnonzero((pair >= lo) & (pair < lo + per_block)) for lo in range(0, int(pair.max()) + 1, per_block)]
+                      if V else [np.zeros(0, dtype=np.intp)])
+    chunk = max(1, BLOCK_ELEMENTS // max(models * per_block, 1))
+    phase_blocks = [slice(lo, lo + chunk) for lo in range(0, max(len(n), 1), chunk)]
+    out: dict[str, Any] = {}
+    notes = [""] * V
+    for idx in variant_blocks:
+        parts, keys, describe = None, None, None
+        for c in phase_blocks:
+            _, Tm, Tm_p, top, k, describe = _kernel(size[idx], ratio[idx], J[idx], T[c], n[c], t[c], a[c], Jm[idx], eta,
+                                                    ambient_temperature, data_dir, extrapolate)
+            if typed is not None:
+                top = np.maximum(top, typed[c][None, :] * ratio[idx].astype(float)[:, None])
+            parts = _combined(parts, _figure_parts(Tm, Tm_p, top, t[c]))
+            keys = k if keys is None else np.maximum(keys, k)
+        for key, value in _figures_of(parts, t.sum()).items():
+            out.setdefault(key, np.empty(V, dtype=value.dtype))[idx] = value
+        for i, note in zip(idx.tolist(), describe(keys)):
+            notes[i] = note
     if acceleration is None:
         notes = [x + "; accelerations unknown: the gear's and the motor's inertia are not counted" for x in notes]
     out["note"] = notes
@@ -641,7 +724,7 @@ def extrapolated_input_torque(size, ratio, output_torque, input_speed, ambient_t
     n = np.atleast_1d(as_array("input_speed", input_speed, "r/min", "nonnegative"))
     T, n = np.broadcast_arrays(T, n)
     hi = _efficiency.curve_ranges(data_dir)["input_speed"][1]
-    nominal, pessimistic, _ = _gear_input_torque(np.array([size]), np.array([ratio]), T.ravel(), n.reshape(1, -1),
+    nominal, pessimistic, _, _ = _gear_input_torque(np.array([size]), np.array([ratio]), T.ravel(), n.reshape(1, -1),
                                                  np.ones(n.size), None, ambient_temperature, data_dir, True)
     return {"nominal": nominal[0].reshape(n.shape), "pessimistic": pessimistic[0].reshape(n.shape),
             "extrapolated": n > hi, "top_speed": float(hi)}
@@ -873,13 +956,13 @@ def motor_duty(size, ratio, gear_inertia, duty, motor_inertia=0.0, *, efficiency
     J = _variant_array("gear_inertia", gear_inertia, "kg*m^2", 1, "nonnegative")
     Jm = _variant_array("motor_inertia", motor_inertia, "kg*m^2", 1, "nonnegative")
     eta = _validated_efficiency(efficiency)
-    n_in, Tm, Tm_p, peak_speed, notes = _kernel(np.array([size]), np.array([ratio]), J, T, n, t, a, Jm, eta,
+    n_in, Tm, Tm_p, peak_speed, keys, describe = _kernel(np.array([size]), np.array([ratio]), J, T, n, t, a, Jm, eta,
                                                 ambient_temperature, data_dir, as_bool("extrapolate_curves", extrapolate_curves))
     typed = getattr(duty, "peak_speed", None)
     if typed is not None:  # a typed ramp's top speed (DutyCycle peak_speed): raises the top speed, never lowers it
         typed = np.abs(_phase_array("peak_speed", typed, "r/min"))
         peak_speed = np.maximum(peak_speed, np.where(np.isfinite(typed), typed, 0.0)[None, :] * float(ratio))
-    note = notes[0]
+    note = describe(keys)[0]
     if getattr(duty, "acceleration", None) is None:
         note += "; accelerations unknown: the gear's and the motor's inertia are not counted"
     frozen = []

@@ -30,7 +30,7 @@ from .duty import DutyCycle
 from ..catalog.variants import variant_arrays
 from ..formulas import efficiency as _efficiency
 from ..errors import CurveDataError, InvalidInputError, OutOfRangeError
-from .motor import Motor, drive_inertia_ratio_kernel, motor_torque_parts
+from .motor import BLOCK_ELEMENTS, Motor, drive_inertia_ratio_kernel, motor_torque_parts
 from .options import REFERENCE_TEMPERATURE, SelectionOptions
 
 __all__ = ["CHECKS", "Check", "DutyBatch", "BatchSelection", "CheckReport", "select", "select_many", "check",
@@ -261,7 +261,22 @@ def operating_points(size, ratio, duty: DutyCycle, ambient_temperature: float, *
     T = sf * np.abs(duty.torque[driving])
     speed = sf * np.abs(duty.speed[driving])
     t = duty.duration[driving]
-    R = ratio[first].astype(float)
+    notes = np.full(U, "", dtype=object)
+    out = np.full((5, U), np.nan)
+    step = max(1, BLOCK_ELEMENTS // max(len(T), 1))  # pairs at a time: a long duty's (U, P) arrays stay bounded
+    for lo in range(0, U, step):
+        b = slice(lo, lo + step)
+        out[:, b], notes[b] = _block_points(cs, rows[b], ratio[first][b].astype(float), T, speed, t, temperature,
+                                            duty.cycle_time)
+    sources = np.array([cs.efficiency_source(int(v)) if not note else "" for v, note in zip(rows, notes)], dtype=object)
+    cols = dict(zip(OPERATING_POINT_COLUMNS[:5], out[:, inverse]))
+    cols["efficiency_source"], cols["efficiency_note"] = sources[inverse], notes[inverse]
+    return cols
+
+
+def _block_points(cs, rows, R, T, speed, t, temperature: float, cycle_time: float):
+    """(5, U) columns and (U,) notes of U curve rows over the driving phases (torques T, speeds)."""
+    U = len(rows)
     n = speed[None, :] * R[:, None]  # (U, P) the input speeds [r/min], as s·|n|·R per variant
     T_eff = np.where(T[None, :] > 0, T[None, :], cs.rated_torque[rows][:, None])  # η at the rated torque where T = 0
     notes = np.full(U, "", dtype=object)
@@ -270,22 +285,19 @@ def operating_points(size, ratio, duty: DutyCycle, ambient_temperature: float, *
     good = np.flatnonzero(notes == "")
     out = np.full((5, U), np.nan)
     try:
-        out[:, good] = _points(cs, rows[good], R[good], T, T_eff[good], n[good], t, temperature, duty.cycle_time)
+        out[:, good] = _points(cs, rows[good], R[good], T, T_eff[good], n[good], t, temperature, cycle_time)
     except (FloatingPointError, OutOfRangeError) as exc:
         if isinstance(exc, CurveDataError):
             raise
         for u in good:  # one (size, ratio) at a time: only those that cannot be computed are NaN
             try:
                 out[:, u:u + 1] = _points(cs, rows[u:u + 1], R[u:u + 1], T, T_eff[u:u + 1], n[u:u + 1], t, temperature,
-                                          duty.cycle_time)
+                                          cycle_time)
             except (FloatingPointError, OutOfRangeError) as one:
                 if isinstance(one, CurveDataError):
                     raise
                 notes[u] = _refusal(cs, rows[u], T, n[u], temperature, T_eff[u]) or str(one)
-    sources = np.array([cs.efficiency_source(int(v)) if not note else "" for v, note in zip(rows, notes)], dtype=object)
-    cols = dict(zip(OPERATING_POINT_COLUMNS[:5], out[:, inverse]))
-    cols["efficiency_source"], cols["efficiency_note"] = sources[inverse], notes[inverse]
-    return cols
+    return out, notes
 
 
 #: curve set id -> (the set, (size, ratio) pairs -> (rows, inverse, first), the ranges of each row's curves)

@@ -263,3 +263,48 @@ def test_overflows_are_named():
         motor_duty(11, 50, 1e-6, Duty([0.0, 0.0], [0.0, 0.0], [0.0, 1.0], [3.6e306, 0.0]))
     with pytest.raises(InvalidInputError, match="overflows"):
         motor_duty(11, 50, 1e-6, Duty([0.0, 0.0], [0.0, 0.0], [0.0, 1.0], [1.0, 0.0]), 2.7e152, efficiency=1.0)
+
+
+def _long_duty(P: int, seed: int = 3):
+    rng = np.random.default_rng(seed)
+    return (rng.uniform(-2, 2, P), rng.uniform(0, 40, P), rng.uniform(0, 0.1, P), rng.uniform(-100, 100, P))
+
+
+@pytest.mark.parametrize("kw", [dict(ambient_temperature=20.0), dict(efficiency=0.7),
+                                dict(ambient_temperature=0.0, extrapolate_curves=True)])
+def test_blocks_of_variants_and_phases_give_the_figures_of_the_whole(monkeypatch, kw):
+    """motor_figures takes a long duty in blocks of (size, ratio) pairs and of phases (issue 19,
+    class 5: 1e6 phases took 3.2 GB). Forcing blocks of 64 values (2 phases per block for the 39
+    variants) must give the figures and notes of one block: sums of squares add, peaks and flags
+    take the larger; speeds from 0 to 40 r/min put phases below and above the curves."""
+    import csfmini.sizing.motor as motor_module
+
+    v = variant_table()
+    args = (v["size"].to_numpy(), v["ratio"].to_numpy(), v["moment_of_inertia"].to_numpy(), *_long_duty(200))
+    whole = motor_figures(*args, motor_inertia=1e-6, **kw)
+    monkeypatch.setattr(motor_module, "BLOCK_ELEMENTS", 64)
+    blocked = motor_figures(*args, motor_inertia=1e-6, **kw)
+    assert blocked["note"] == whole["note"]
+    for key in whole:
+        if key != "note":
+            np.testing.assert_allclose(blocked[key], whole[key], rtol=1e-12, atol=0, equal_nan=True, err_msg=key)
+
+
+def test_the_motor_figures_of_a_long_duty_stay_within_ten_times_its_memory():
+    """400,000 phases on the 39 variants: one (V, P) float array alone is 39 x 4e5 x 8 B = 125 MB,
+    ten times the duty's four columns (12.8 MB); the figures are computed a block at a time, so the
+    peak of the memory traced during the call stays below that."""
+    import tracemalloc
+
+    v = variant_table()
+    P = 400_000
+    duty = _long_duty(P)
+    args = (v["size"].to_numpy(), v["ratio"].to_numpy(), v["moment_of_inertia"].to_numpy(), *duty)
+    motor_figures(*args[:3], *(a[:10] for a in duty), ambient_temperature=20.0)  # read the curves first
+    tracemalloc.start()
+    try:
+        motor_figures(*args, ambient_temperature=20.0)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 10 * 4 * 8 * P, f"peak {peak / 1e6:.0f} MB for a {4 * 8 * P / 1e6:.1f} MB duty"
