@@ -176,7 +176,10 @@ def _numbers(name: str, value: Any, unit: str | None, label: str) -> Any:
         arr = raw
     else:
         bad = InvalidInputError(f"{name} must be a number or an array of numbers [{label}], got {_show(value)}")
-        if isinstance(raw, (str, bytes, bytearray, memoryview, bool, np.bool_)) or raw is None:
+        if isinstance(raw, (bytes, bytearray, memoryview)):  # numpy reads bytearray(b"12") as the byte values 49, 50
+            raise InvalidInputError(f"{name} must be a number or an array of numbers [{label}], got {_show(value)} "
+                                    "(bytes are not numbers)")
+        if isinstance(raw, (str, bool, np.bool_)) or raw is None:
             raise bad
         try:
             probe = np.asarray(raw)

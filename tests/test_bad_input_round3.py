@@ -20,7 +20,6 @@ import pytest
 
 import csfmini
 from csfmini import DutyCycle, Motor, SelectionOptions, units
-from csfmini.cli import read_duty_file
 from csfmini.errors import InvalidInputError, MaskedDutyCycleError, MaskedInputError
 from csfmini.formulas import efficiency, input_shaft
 from csfmini.sizing import motor
@@ -431,8 +430,6 @@ def test_toml_duty_size_limit(tmp_path):
     with pytest.raises(csfmini.DutyCycleError, match=rf"huge.toml' is {TOML_MAX_BYTES + 1} bytes \(10.0 MiB\); a TOML duty "
                                                       rf"file may have at most {TOML_MAX_BYTES} bytes \(10 MiB\)"):
         DutyCycle.from_toml(path)
-    with pytest.raises(csfmini.DutyCycleError, match=r"at most \d+ bytes"):
-        read_duty_file(path)
 
 
 def test_toml_duty_at_the_limit_is_read(tmp_path, monkeypatch):

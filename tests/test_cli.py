@@ -369,3 +369,14 @@ def test_bad_options_round3_exit_2(files, capsys, argv, message):
     assert main(["select", str(files / "d.csv"), *argv]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and message in err
+
+
+def test_huge_toml_refused_before_it_is_read(tmp_path, capsys):
+    """A 100 MB TOML duty took 67 s; above 10 MiB it is refused on its size (a sparse file: a read
+    would give a syntax error, not the size)."""
+    path = tmp_path / "huge.toml"
+    with open(path, "wb") as f:
+        f.truncate(10 * 2**20 + 1)
+    assert main(["select", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert err.count("\n") == 1 and "a TOML duty file may have at most 10485760 bytes (10 MiB)" in err

@@ -1974,6 +1974,177 @@ def test_value_classes(data):
 
 
 # ================================================================================================
+# Issue 19: values that only look like data (masked, complex, nullable pandas, string booleans),
+# temperatures below absolute zero, and the motor's curve cache under threads
+# ================================================================================================
+from concurrent.futures import ThreadPoolExecutor  # noqa: E402
+
+from csfmini.errors import MaskedInputError  # noqa: E402
+from test_bad_input_round3 import CASES as LOOKALIKE_CASES, _curve_folders  # noqa: E402
+
+LOOKALIKE_IDS = [f"{fn.__name__}-{k}" for fn, _, k in LOOKALIKE_CASES]
+
+
+@st.composite
+def lookalike(draw, values: np.ndarray):
+    """``values`` disguised: (the disguise, the error it must raise, the message it must hold)."""
+    n = len(values)
+    kind = draw(st.sampled_from(["masked", "masked_scalar", "nullable_na", "na_in_list", "complex", "complex_series",
+                                 "complex_in_list", "bytes"]), label="kind")
+    if kind == "masked":  # any mask, none masked included: a MaskedArray is refused whatever its mask
+        mask = draw(st.lists(st.booleans(), min_size=n, max_size=n), label="mask")
+        fill = draw(st.sampled_from([np.nan, -1e300, 0.0, -7001.0]), label="under the mask")
+        data = np.where(mask, fill, values)
+        return np.ma.masked_array(data, mask=mask), MaskedInputError, "masked values are not data"
+    if kind == "masked_scalar":
+        return np.ma.masked, MaskedInputError, "masked values are not data"
+    if kind == "nullable_na":
+        at = draw(st.integers(0, n - 1), label="NA at")
+        dtype = draw(st.sampled_from(["Float64", "Int64"]) if np.all(values == np.round(values)) else st.just("Float64"))
+        cells = [pd.NA if i == at else (int(v) if dtype == "Int64" else float(v)) for i, v in enumerate(values)]
+        return pd.array(cells, dtype=dtype), MaskedInputError, "missing values are not data"
+    if kind == "na_in_list":
+        at = draw(st.integers(0, n - 1), label="NA at")
+        return [pd.NA if i == at else float(v) for i, v in enumerate(values)], MaskedInputError, "missing values are not data"
+    imag = draw(st.sampled_from([0.0, 1.0, -1e-12, 1e300]), label="imaginary part")
+    if kind == "complex":
+        return values + 1j * imag, csfmini.InvalidInputError, "must be real numbers"
+    if kind == "complex_series":
+        return pd.Series(values + 1j * imag), csfmini.InvalidInputError, "must be real numbers"
+    if kind == "complex_in_list":
+        return [*map(float, values[:-1]), complex(values[-1], imag)], csfmini.InvalidInputError, "must be real numbers"
+    return bytearray(b"12"[:max(n, 1)]), csfmini.InvalidInputError, "bytes are not numbers"
+
+
+@pytest.mark.parametrize("case", LOOKALIKE_CASES, ids=LOOKALIKE_IDS)
+@fuzz(25)
+@given(st.data())
+def test_lookalike_values_refused_by_name(case, data):
+    """Every public function, one argument disguised: a masked array (the mask never dropped), a
+    pandas nullable column with pd.NA, a complex value (never truncated to its real part), bytes.
+    Each is refused by name, with the named error and no warning (a ComplexWarning, numpy's
+    "converting a masked element to nan"); nothing is computed from the disguise."""
+    fn, kwargs, k = case
+    values = np.atleast_1d(np.asarray(kwargs[k], dtype=float))
+    disguise, error, message = data.draw(lookalike(values), label=k)
+    out = call(fn, **{**kwargs, k: disguise})
+    assert raised(out), f"{fn.__name__}({k}={disguise!r}) returned {out!r}"
+    assert isinstance(out.exc, error) and str(out.exc).startswith(k) and message in str(out.exc), repr(out.exc)
+
+
+@pytest.mark.parametrize("case", LOOKALIKE_CASES, ids=LOOKALIKE_IDS)
+@fuzz(10)
+@given(st.data())
+def test_nullable_dtypes_without_na_are_data(case, data):
+    """A nullable pandas column (Float64, Int64) without NA is real data: the result equals the
+    plain float array's."""
+    fn, kwargs, k = case
+    values = np.atleast_1d(np.asarray(kwargs[k], dtype=float))
+    scale = data.draw(st.sampled_from([1.0, 2.0, 0.5]), label="scale")
+    values = values * scale
+    plain = call(fn, **{**kwargs, k: values})
+    dtype = "Int64" if np.all(values == np.round(values)) and data.draw(st.booleans(), label="Int64") else "Float64"
+    cells = [int(v) for v in values] if dtype == "Int64" else list(values)
+    nullable = call(fn, **{**kwargs, k: pd.array(cells, dtype=dtype)})
+    if raised(plain):
+        assert raised(nullable) and type(nullable.exc) is type(plain.exc), (plain, nullable)
+        return
+    parts = lambda out: [np.asarray(p, dtype=float).tolist() for p in (out if isinstance(out, tuple) else (out,))
+                         if not isinstance(p, str)]
+    assert parts(nullable) == parts(plain)
+
+
+DUTY_FIELDS = ("torque", "speed", "duration", "radial_load", "acceleration", "peak_speed")
+
+
+@fuzz(150)
+@given(st.data())
+def test_duty_cycle_lookalikes(data):
+    """A duty cycle's phase fields, one disguised (as an argument or as a DataFrame column): refused
+    with a DutyCycleError naming the field (MaskedDutyCycleError for masked and NA values)."""
+    n = data.draw(st.integers(1, 5), label="phases")
+    base = {"torque": np.linspace(1.0, 2.0, n), "speed": np.linspace(10.0, 20.0, n), "duration": np.ones(n),
+            "radial_load": np.full(n, 10.0), "acceleration": np.zeros(n), "peak_speed": np.linspace(10.0, 20.0, n)}
+    field = data.draw(st.sampled_from(DUTY_FIELDS), label="field")
+    disguise, error, message = data.draw(lookalike(base[field]), label=field)
+    kwargs = {**base, field: disguise}
+    out = call(csfmini.DutyCycle, kwargs.pop("torque"), kwargs.pop("speed"), kwargs.pop("duration"), radial_arm=0.01,
+               **kwargs)
+    assert raised(out) and isinstance(out.exc, csfmini.DutyCycleError), out
+    if error is MaskedInputError:
+        assert isinstance(out.exc, MaskedInputError) and message in str(out.exc), repr(out.exc)
+    assert field in str(out.exc), repr(out.exc)
+
+
+NOT_A_BOOLEAN = st.one_of(st.sampled_from(["no", "false", "False", "0", "off", "", "yes", "true"]), st.integers(0, 1),
+                          st.floats(0.0, 1.0), st.none(), st.text(max_size=4), st.just([True]), st.just(np.array(True)))
+BOOLEAN_OPTIONS = {
+    "high_accuracy": lambda v: csfmini.SelectionOptions(high_accuracy=v),
+    "extrapolate_curves": lambda v: csfmini.SelectionOptions(extrapolate_curves=v),
+    "impact": lambda v: csfmini.sizing.options.static_safety_limit(impact=v),
+    "oscillating": lambda v: csfmini.sizing.options.static_safety_limit(oscillating=v),
+    "motor_figures.extrapolate_curves": lambda v: csfmini.motor_figures(8, 100, 3e-7, [1.0], [30.0], [0.1], [0.0],
+                                                                        efficiency=1.0, extrapolate_curves=v),
+    "pessimistic": lambda v: eff.input_torque(8, 100, 2.0, 1000.0, 20.0, pessimistic=v),
+    "uncertainty": lambda v: eff.load_efficiency(8, 100, 1000.0, 20.0, 2.0, uncertainty=v),
+    "return_uncertainty": lambda v: csfmini.formulas.input_shaft.input_shaft_allowable_radial_load(14, 8.0,
+                                                                                                   return_uncertainty=v),
+    "as_printed": lambda v: csfmini.table("backlash", as_printed=v),
+    "return_move (TOML)": lambda v: csfmini.DutyCycle.from_dict(
+        {"motion": {"angle_deg": 90, "move_time": 0.4, "load_inertia": 0.01, "return_move": v}}),
+}
+
+
+@pytest.mark.parametrize("option", list(BOOLEAN_OPTIONS))
+@fuzz(25)
+@given(value=st.one_of(NOT_A_BOOLEAN, st.booleans(), st.sampled_from([np.True_, np.False_])))
+def test_booleans_are_booleans(option, value):
+    """``return_move="no"`` added a return move (any non-empty string is truthy). Only True and
+    False (numpy's too) pass; a string, a number, None or an array is refused by name."""
+    out = call(BOOLEAN_OPTIONS[option], value)
+    if isinstance(value, (bool, np.bool_)):
+        assert not raised(out), out
+    else:
+        assert raised(out) and "must be True or False" in str(out.exc) and option.split(" ")[0].split(".")[-1] in str(out.exc), out
+
+
+@fuzz(100)
+@given(t=st.one_of(st.floats(-1e6, -273.15), st.sampled_from([-273.15, -273.1500001, -1e308])),
+       as_kelvin=st.booleans())
+def test_no_temperature_at_or_below_absolute_zero(t, as_kelvin):
+    """−300 °C and 0 K were accepted; every temperature argument is checked by the shared check."""
+    value = units.registry().Quantity(t + 273.15, "K") if as_kelvin else t
+    if as_kelvin and t + 273.15 > 0:  # the rounding of t + 273.15 may land just above absolute zero
+        return
+    for fn in (lambda: csfmini.SelectionOptions(ambient_temperature=value),
+               lambda: csfmini.motor_figures(8, 100, 3e-7, [1.0], [30.0], [0.1], [0.0], efficiency=0.9,
+                                             ambient_temperature=value),
+               lambda: eff.efficiency_at_rated_torque(8, 100, 1000.0, value)):
+        out = call(fn)
+        assert raised(out) and "absolute zero" in str(out.exc), out
+
+
+@pytest.fixture(scope="module")
+def curve_folders(tmp_path_factory):
+    return _curve_folders(tmp_path_factory.mktemp("issue19_curves"), 11)
+
+
+@fuzz(8)
+@given(order=st.lists(st.integers(0, 10), min_size=20, max_size=60), workers=st.integers(2, 6))
+def test_curve_cache_concurrent_use(curve_folders, order, workers):
+    """The motor's curve cache shared by threads over 11 curve sets (more than the 8 it keeps), in
+    any order: every result equals the one computed alone (a KeyError once, under load)."""
+    run = lambda k: csfmini.motor_figures(8, 100, 3e-7, [1.0, 0.5], [30.0, 20.0], [0.1, 0.4], [0.0, 0.0],
+                                          data_dir=curve_folders[k])["rms_torque_pessimistic"].tolist()
+    alone = {k: run(k) for k in set(order)}
+    with ThreadPoolExecutor(workers) as pool:
+        got = list(pool.map(run, order))
+    assert got == [alone[k] for k in order]
+    assert len(motor._CURVES) <= motor._CURVES_KEPT
+
+
+
+# ================================================================================================
 # Regression tests of the bugs this suite found (each was a strict xfail until its fix)
 # ================================================================================================
 def _named(exc_info_type) -> bool:
