@@ -188,6 +188,16 @@ def test_motor_figures_masked():
                               [0.0, 0.0], efficiency=1.0)
 
 
+@pytest.mark.parametrize("arg", ["size", "ratio"])
+def test_motor_figures_masked_variant(arg):
+    """The variant arrays went through np.asarray, which drops a mask: a masked-out size 8 was
+    computed as size 8."""
+    kw = dict(size=[8], ratio=[100])
+    kw[arg] = np.ma.masked_array(kw[arg], mask=[True])
+    with pytest.raises(MaskedInputError, match=rf"^{arg} is a numpy masked array"):
+        csfmini.motor_figures(kw["size"], kw["ratio"], 3e-7, [1.0], [30.0], [0.1], [0.0], efficiency=1.0)
+
+
 def test_errors_subclass_value_error():
     assert issubclass(MaskedInputError, InvalidInputError) and issubclass(MaskedInputError, ValueError)
     assert issubclass(MaskedDutyCycleError, csfmini.DutyCycleError) and issubclass(MaskedDutyCycleError, MaskedInputError)

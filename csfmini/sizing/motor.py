@@ -49,7 +49,7 @@ import pandas as pd
 
 from ..catalog.series import SERIES
 from ..formulas import efficiency as _efficiency
-from .._validate import as_array, as_bool, as_temperature, guarded, in_range, relative_margin, result
+from .._validate import as_array, as_bool, as_temperature, guarded, in_range, refuse_masked, relative_margin, result
 from ..catalog.tables import table
 from ..errors import InvalidInputError, OutOfRangeError
 from .motion import phase_peak_speed_kernel
@@ -125,7 +125,8 @@ def _phase_array(name: str, value, unit: str, sign: str = "any") -> np.ndarray:
 
 
 def _variant_array(name: str, value, unit: str, V: int, sign: str = "any") -> np.ndarray:
-    arr = np.atleast_1d(np.asarray(value) if name in ("size", "ratio") else as_array(name, value, unit, sign))
+    arr = np.atleast_1d(np.asarray(refuse_masked(name, value)) if name in ("size", "ratio")
+                        else as_array(name, value, unit, sign))
     if arr.ndim != 1 or len(arr) not in (1, V):
         raise InvalidInputError(f"{name} must be one value per variant ({V}) [{unit}], got shape {arr.shape}")
     return np.broadcast_to(arr, (V,))
@@ -349,7 +350,7 @@ def motor_torque_parts(size, ratio, gear_inertia, torque, speed, duration, accel
     (0.011885, 6283)
     """
     T, n, t, a = _phase_arrays(torque, speed, duration, acceleration)
-    size = np.atleast_1d(np.asarray(size))
+    size = np.atleast_1d(np.asarray(refuse_masked("size", size)))
     V = len(size)
     ratio = _variant_array("ratio", ratio, "1", V)
     size = _variant_array("size", size, "1", V)
@@ -475,7 +476,7 @@ def motor_figures(size, ratio, gear_inertia, torque, speed, duration, accelerati
     ([0.02094, 0.01188], [0.01481, 0.0084], [3000.0, 6000.0])
     """
     T, n, t, a = _phase_arrays(torque, speed, duration, acceleration)
-    size = np.atleast_1d(np.asarray(size))
+    size = np.atleast_1d(np.asarray(refuse_masked("size", size)))
     V = len(size)
     ratio = _variant_array("ratio", ratio, "1", V)
     size = _variant_array("size", size, "1", V)
