@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import sys
 import tomllib
+import warnings
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -196,6 +197,15 @@ def test_motor_figures_masked_variant(arg):
     kw[arg] = np.ma.masked_array(kw[arg], mask=[True])
     with pytest.raises(MaskedInputError, match=rf"^{arg} is a numpy masked array"):
         csfmini.motor_figures(kw["size"], kw["ratio"], 3e-7, [1.0], [30.0], [0.1], [0.0], efficiency=1.0)
+
+
+def test_axis_compares_a_masked_load_without_a_warning():
+    """Axis compared a masked friction torque with 0 through float(), which warned "converting a
+    masked element to nan" (an error under -W error) before the refusal."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(InvalidInputError, match="^friction_torque: typed phases"):
+            csfmini.Axis(DutyCycle([1.0], [30.0], [1.0]), friction_torque=np.ma.masked)
 
 
 def test_errors_subclass_value_error():

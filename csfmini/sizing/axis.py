@@ -37,7 +37,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from .._validate import as_array, as_temperature
+from .._validate import as_array, as_temperature, masked_reason
 from ..errors import DutyCycleError, InvalidInputError
 from .duty import DutyCycle
 from .motion import MotionProfile
@@ -55,6 +55,8 @@ BEARING_FIELDS = ("radial_load", "axial_load", "radial_arm", "axial_arm", "oscil
 
 
 def _same(a, b) -> bool:
+    if masked_reason(a) is not None or masked_reason(b) is not None:  # a masked value equals nothing
+        return False
     if isinstance(a, float) or isinstance(b, float):
         try:
             return float(a) == float(b)
