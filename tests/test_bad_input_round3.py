@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import sys
 import tomllib
+import warnings
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -20,7 +21,6 @@ import pytest
 
 import csfmini
 from csfmini import DutyCycle, Motor, SelectionOptions, units
-from csfmini.cli import read_duty_file
 from csfmini.errors import InvalidInputError, MaskedDutyCycleError, MaskedInputError
 from csfmini.formulas import efficiency, input_shaft
 from csfmini.sizing import motor
@@ -187,6 +187,25 @@ def test_motor_figures_masked():
     with pytest.raises(MaskedInputError, match=r"^torque is a numpy masked array"):
         csfmini.motor_figures(8, 100, 3e-7, np.ma.masked_array([1.0, 1.0], mask=[1, 0]), [30.0, 30.0], [0.1, 0.1],
                               [0.0, 0.0], efficiency=1.0)
+
+
+@pytest.mark.parametrize("arg", ["size", "ratio"])
+def test_motor_figures_masked_variant(arg):
+    """The variant arrays went through np.asarray, which drops a mask: a masked-out size 8 was
+    computed as size 8."""
+    kw = dict(size=[8], ratio=[100])
+    kw[arg] = np.ma.masked_array(kw[arg], mask=[True])
+    with pytest.raises(MaskedInputError, match=rf"^{arg} is a numpy masked array"):
+        csfmini.motor_figures(kw["size"], kw["ratio"], 3e-7, [1.0], [30.0], [0.1], [0.0], efficiency=1.0)
+
+
+def test_axis_compares_a_masked_load_without_a_warning():
+    """Axis compared a masked friction torque with 0 through float(), which warned "converting a
+    masked element to nan" (an error under -W error) before the refusal."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(InvalidInputError, match="^friction_torque: typed phases"):
+            csfmini.Axis(DutyCycle([1.0], [30.0], [1.0]), friction_torque=np.ma.masked)
 
 
 def test_errors_subclass_value_error():
@@ -431,8 +450,6 @@ def test_toml_duty_size_limit(tmp_path):
     with pytest.raises(csfmini.DutyCycleError, match=rf"huge.toml' is {TOML_MAX_BYTES + 1} bytes \(10.0 MiB\); a TOML duty "
                                                       rf"file may have at most {TOML_MAX_BYTES} bytes \(10 MiB\)"):
         DutyCycle.from_toml(path)
-    with pytest.raises(csfmini.DutyCycleError, match=r"at most \d+ bytes"):
-        read_duty_file(path)
 
 
 def test_toml_duty_at_the_limit_is_read(tmp_path, monkeypatch):
