@@ -39,8 +39,8 @@ from .sizing.duty import DutyCycle, Momentary, Oscillation
 from .formulas.efficiency import compensated_efficiency, torque_ratio
 from .sizing.motion import MotionError, MotionProfile
 from .sizing.motion_phases import MotionPhases, brake_stop, phase_peak_speed, phases_from_motion
-from .sizing.motor import (Motor, MotorDuty, drive_inertia_ratio, extrapolated_input_torque, inertia_ratio, listed_motors,
-                           motor_duty, motor_figures)
+from .sizing.motor import Motor, MotorDuty, drive_inertia_ratio, inertia_ratio, listed_motors, motor_duty
+from .sizing.motor_torque import extrapolated_input_torque, motor_figures
 from .sizing.options import SelectionOptions
 from .sizing.axis import Axis
 from .sizing.selection import CHECKS, BatchSelection, CheckReport, DutyBatch, check, select, select_many, select_with_motors

@@ -17,12 +17,12 @@ from csfmini.formulas import efficiency
 from csfmini.formulas import kinematics
 from csfmini.formulas import life
 from csfmini.sizing import motion
-from csfmini.sizing import motor
+from csfmini.sizing import motion_phases, motor, motor_torque
 from csfmini.sizing import options
 from csfmini.formulas import stiffness
 from csfmini.catalog import variants
 
-MODULES = (csfmini, units, life, stiffness, bearing, kinematics, efficiency, curves, digitize, motion, motor, options,
+MODULES = (csfmini, units, life, stiffness, bearing, kinematics, efficiency, curves, digitize, motion, motion_phases, motor, motor_torque, options,
            checks, variants)
 FUNCTIONS = sorted({(m.__name__, n): getattr(m, n) for m in MODULES for n in getattr(m, "__all__", [])
                     if inspect.isfunction(getattr(m, n))}.items())

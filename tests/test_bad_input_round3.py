@@ -23,7 +23,7 @@ import csfmini
 from csfmini import DutyCycle, Motor, SelectionOptions, units
 from csfmini.errors import InvalidInputError, MaskedDutyCycleError, MaskedInputError
 from csfmini.formulas import efficiency, input_shaft
-from csfmini.sizing import motor
+from csfmini.sizing import motor, motor_torque
 
 # (public function, valid keyword arguments, the numeric arguments to replace)
 CALLS = [
@@ -308,7 +308,7 @@ def test_curve_cache_eviction_between_lookups(tmp_path, monkeypatch):
     threads did). It used to look the entry up again and raise ``KeyError: <id>``."""
     folders = _curve_folders(tmp_path, 12)
     expected = _figures(folders[0])["rms_torque"]
-    real = motor.in_range
+    real = motor_torque.in_range
     busy = []
 
     def other_threads_meanwhile(*args, **kwargs):
@@ -318,10 +318,10 @@ def test_curve_cache_eviction_between_lookups(tmp_path, monkeypatch):
                 _figures(f)
         return real(*args, **kwargs)
 
-    monkeypatch.setattr(motor, "in_range", other_threads_meanwhile)
-    motor._CURVES.clear()
+    monkeypatch.setattr(motor_torque, "in_range", other_threads_meanwhile)
+    motor_torque._CURVES.clear()
     np.testing.assert_array_equal(_figures(folders[0])["rms_torque"], expected)
-    assert busy and len(motor._CURVES) <= motor._CURVES_KEPT
+    assert busy and len(motor_torque._CURVES) <= motor_torque._CURVES_KEPT
 
 
 def test_curve_cache_threads(tmp_path):
@@ -338,7 +338,7 @@ def test_curve_cache_threads(tmp_path):
     finally:
         sys.setswitchinterval(old)
     assert all(value == alone[k] for k, value in got)
-    assert len(motor._CURVES) <= motor._CURVES_KEPT
+    assert len(motor_torque._CURVES) <= motor_torque._CURVES_KEPT
 
 
 # -- classes 6 and 7 of the issue: exception types and validation gaps ------------------------------------

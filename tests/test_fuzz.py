@@ -1775,7 +1775,7 @@ def test_blocks(n):
 # motion.py and motor.py
 # ================================================================================================
 from csfmini.sizing import motion, motion_phases  # noqa: E402
-from csfmini.sizing import motor  # noqa: E402
+from csfmini.sizing import motor, motor_torque  # noqa: E402
 
 
 @fuzz(200)
@@ -1917,7 +1917,7 @@ def test_motor_figures_and_duty(data):
             "ambient_temperature": Arg(num(*TEMPERATURE_RANGE), "degC")}
 
     def figures(**kw2):
-        out = motor.motor_figures([g.size], [g.ratio], [g.moment_of_inertia], **kw2)
+        out = motor_torque.motor_figures([g.size], [g.ratio], [g.moment_of_inertia], **kw2)
         fast = np.abs(np.asarray(kw2["speed"], dtype=float)) * g.ratio > SPEED_RANGE[1]
         if kw2["efficiency"] is None and np.ndim(kw2["speed"]) == 1 and fast.any() and np.isnan(out["rms_torque"]).any():
             fuzz_strategies.known_accept(None, kw2["speed"])  # test_bug_motor_checks_nan_outside_curves
@@ -2140,7 +2140,7 @@ def test_curve_cache_concurrent_use(curve_folders, order, workers):
     with ThreadPoolExecutor(workers) as pool:
         got = list(pool.map(run, order))
     assert got == [alone[k] for k in order]
-    assert len(motor._CURVES) <= motor._CURVES_KEPT
+    assert len(motor_torque._CURVES) <= motor_torque._CURVES_KEPT
 
 
 
@@ -2284,7 +2284,7 @@ def test_bug_motor_margins_unchecked():
 
 
 def test_bug_motor_figures_unused_temperature_unchecked():
-    _refuses(motor.motor_figures, [8], [100], [3e-7], [1.0], [10.0], [1.0], [0.0], efficiency=1.0, ambient_temperature=NAN_)
+    _refuses(motor_torque.motor_figures, [8], [100], [3e-7], [1.0], [10.0], [1.0], [0.0], efficiency=1.0, ambient_temperature=NAN_)
 
 
 def test_bug_phases_from_motion_accepts_strings():

@@ -462,7 +462,12 @@ def phase_peak_speed(speed, duration, acceleration):
 
 
 def phase_peak_speed_kernel(speed, duration, acceleration):
-    """|n̄| + |α|·t/2 in r/min (kernel)."""
+    """|n̄| + |α|·t/2 in r/min: :func:`phase_peak_speed` on checked arrays (no validation) of
+    ``speed`` [r/min], ``duration`` [s] and ``acceleration`` [rad/s²].
+
+    >>> round(float(phase_peak_speed_kernel(150.0, 0.1, 314.159)), 1)
+    300.0
+    """
     return np.abs(speed) + np.abs(acceleration) * duration / 2 / RPM
 
 

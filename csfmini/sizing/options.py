@@ -214,7 +214,7 @@ class SelectionOptions:
     extrapolate_curves : bool, optional
         Above the curves' top input speed (3500 r/min) the motor torque is unavailable (NaN, the
         motor torque checks fail); True extends the curves conservatively
-        (:func:`csfmini.sizing.motor.extrapolated_input_torque`), labelled ``extrapolated``.
+        (:func:`csfmini.sizing.motor_torque.extrapolated_input_torque`), labelled ``extrapolated``.
 
     Examples
     --------

@@ -30,7 +30,8 @@ from .duty import DutyCycle
 from ..catalog.variants import variant_arrays
 from ..formulas import efficiency as _efficiency
 from ..errors import CurveDataError, InvalidInputError, OutOfRangeError
-from .motor import BLOCK_ELEMENTS, Motor, drive_inertia_ratio_kernel, motor_torque_parts
+from .motor import Motor, drive_inertia_ratio_kernel
+from .motor_torque import BLOCK_ELEMENTS, motor_torque_parts
 from .options import REFERENCE_TEMPERATURE, SelectionOptions
 
 __all__ = ["CHECKS", "Check", "DutyBatch", "BatchSelection", "CheckReport", "select", "select_many", "check",
@@ -648,7 +649,7 @@ def select_with_motors(axis, motors, options: SelectionOptions | None = None, **
     torque is the gear's input torque plus the inertia torque,
     T_m = s·T_in(|T_out|, R·n) + (J_gear + J_motor)·R·α (:mod:`csfmini.sizing.motor`): the
     first part and J_gear·R·α are computed once per variant
-    (:func:`~csfmini.sizing.motor.motor_torque_parts`), J_motor·R·α is added for all motors at
+    (:func:`~csfmini.sizing.motor_torque.motor_torque_parts`), J_motor·R·α is added for all motors at
     once, (M, V, P) arrays. Per (motor, variant): the RMS torque against the rated torque and
     the peak against the peak torque (the pessimistic end of the curves' band), the top input
     speed against the motor's maximum speed, and with a load inertia the drive's inertia ratio

@@ -13,7 +13,8 @@ from csfmini.errors import InvalidCodeError, InvalidInputError, OutOfRangeError
 from csfmini.sizing.motion import MotionProfile
 from csfmini.sizing.motion_phases import phases_from_motion
 from csfmini.sizing.motor import (Motor, MotorDuty, inertia_ratio, listed_motor_text, listed_motors, motor_duty,
-                           motor_figures, motor_margins)
+                                  motor_margins)
+from csfmini.sizing.motor_torque import motor_figures
 from csfmini.formulas.stiffness import natural_frequency
 from csfmini.catalog.variants import variant_table
 
@@ -277,7 +278,7 @@ def test_blocks_of_variants_and_phases_give_the_figures_of_the_whole(monkeypatch
     class 5: 1e6 phases took 3.2 GB). Forcing blocks of 64 values (2 phases per block for the 39
     variants) must give the figures and notes of one block: sums of squares add, peaks and flags
     take the larger; speeds from 0 to 40 r/min put phases below and above the curves."""
-    import csfmini.sizing.motor as motor_module
+    import csfmini.sizing.motor_torque as motor_module
 
     v = variant_table()
     args = (v["size"].to_numpy(), v["ratio"].to_numpy(), v["moment_of_inertia"].to_numpy(), *_long_duty(200))

@@ -35,6 +35,7 @@ from ...formulas.input_shaft import input_shaft_allowable_radial_load
 from ...formulas.stiffness import natural_frequency_kernel
 from ...formulas.stiffness import position_error_kernel, torsion_angle_kernel
 from .. import motor as _motor
+from .. import motor_torque as _torque
 from ..motion_phases import phase_peak_speed_kernel
 from ..options import REFERENCE_TEMPERATURE, SelectionOptions, static_safety_limit
 from .batch import DutyBatch
@@ -325,7 +326,7 @@ class Quantities:
         accelerations = self.accelerations
         for i in range(self.D):
             acc = None if accelerations is None else accelerations[i]
-            fig = _motor.motor_figures(self.spec["size"], self.spec["ratio"], self.spec["moment_of_inertia"], b.torque[i],
+            fig = _torque.motor_figures(self.spec["size"], self.spec["ratio"], self.spec["moment_of_inertia"], b.torque[i],
                                        b.speed[i], b.duration[i], acc, motor_inertia=self.rotor_inertia,
                                        efficiency=o.efficiency,  # with a fixed efficiency the temperature is unused
                                        ambient_temperature=REFERENCE_TEMPERATURE if o.ambient_temperature is None
