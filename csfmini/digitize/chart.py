@@ -18,7 +18,7 @@ from scipy import ndimage
 
 from .calibration import DigitizeError, parse_color
 from .grid import TraceView, background_color, descreen_sigma, rgb_image, seed_color
-from .raster import TraceScene, TraceWarning, ink_runs, trace_path, traced_curve, warn_stops
+from .raster import TraceScene, TraceWarning, checked_calibration, checked_max_gap, ink_runs, trace_path, traced_curve, warn_stops
 
 __all__ = ["trace_all"]
 
@@ -116,6 +116,8 @@ def trace_all(image, calibration, *, colors=None, tolerance: float = 0.2, max_ga
     """
     if not (0 < min_length <= 1):
         raise DigitizeError(f"min_length must lie in (0, 1] (a share of the plot width), got {min_length!r}")
+    checked_calibration(calibration, "trace_all")
+    max_gap = checked_max_gap(max_gap)
     view = TraceView(image, calibration)
     img = rgb_image(view.image)
     cal = view.calibration

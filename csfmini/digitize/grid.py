@@ -470,7 +470,7 @@ def seed_color(image: np.ndarray, seed) -> np.ndarray:
     block = img[r0:r + 4, c0:c + 4]
     patch = block.reshape(-1, 3)
     if patch.size == 0:
-        raise DigitizeError(f"seed (column, row) = ({seed[0]}, {seed[1]}) must lie inside the image {img.shape[1]} x {img.shape[0]} px")
+        raise DigitizeError(f"seed (column, row) = ({float(seed[0]):g}, {float(seed[1]):g}) must lie inside the image {img.shape[1]} x {img.shape[0]} px")
     d = np.linalg.norm(patch - background_color(img, True), axis=1)
     if d.max() < 0.15:
         raise DigitizeError(f"seed ({float(seed[0]):.0f}, {float(seed[1]):.0f}) lies on the paper: no ink within 3 px; "

@@ -52,7 +52,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._validate import as_array
-from .calibration import AmbiguousCurveError, DigitizeError, parse_color
+from ..errors import InvalidInputError
+from .calibration import AmbiguousCurveError, Calibration, CalibrationError, DigitizeError, parse_color
 from .grid import TraceView, descreen_sigma, descreened, grid_lines, ink_coverage, rgb_image, seed_color, separate_text
 
 __all__ = ["TraceWarning", "TraceStop", "TraceGap", "TracedCurve", "STOP_REASONS", "line_width", "trace_curve", "trace_curves"]
@@ -60,6 +61,43 @@ __all__ = ["TraceWarning", "TraceStop", "TraceGap", "TracedCurve", "STOP_REASONS
 
 class TraceWarning(UserWarning):
     """A trace that stopped before the curve's end because it could not decide where the curve goes."""
+
+
+# -- input checks ----------------------------------------------------------------------------------
+def checked_seed(seed, name: str = "seed") -> np.ndarray:
+    """A seed as a float pixel (column, row): exactly two finite real numbers, else a
+    :class:`~csfmini.digitize.calibration.DigitizeError` naming ``name``, the value and what is valid."""
+    try:
+        arr = as_array(name, seed, "1")
+    except InvalidInputError:
+        arr = None
+    if arr is None or arr.size != 2 or not np.isfinite(arr).all():
+        raise DigitizeError(f"{name} must be one pixel (column, row): two finite real numbers [px], got {seed!r}")
+    return arr.ravel()
+
+
+def checked_max_gap(max_gap):
+    """``max_gap`` as an int (or None, the default): a whole number of columns, 0 or more."""
+    if max_gap is None:
+        return None
+    if isinstance(max_gap, (bool, np.bool_)):
+        ok = False
+    elif isinstance(max_gap, (int, np.integer)):
+        ok = max_gap >= 0
+    else:
+        ok = isinstance(max_gap, (float, np.floating)) and bool(np.isfinite(max_gap)) and max_gap >= 0 and float(max_gap).is_integer()
+    if not ok:
+        raise DigitizeError(f"max_gap must be a whole number of pixel columns, 0 or more (or None for the default), "
+                            f"got {max_gap!r}")
+    return int(max_gap)
+
+
+def checked_calibration(calibration, who: str):
+    """Refuse, by name, a calibration that is not a :class:`~csfmini.digitize.calibration.Calibration`."""
+    if not isinstance(calibration, Calibration):
+        raise CalibrationError(f"{who}: calibration must be a Calibration (Calibration.from_points(pixels, values)), "
+                               f"got {type(calibration).__name__} {calibration!r:.60}")
+    return calibration
 
 
 # -- the tracer -------------------------------------------------------------------------------------
@@ -490,6 +528,9 @@ def line_width(image, seed, color=None, *, tolerance: float = 0.2, calibration=N
     >>> line_width(img, (40, 31))
     3.0
     """
+    seed = checked_seed(seed)
+    if calibration is not None:
+        checked_calibration(calibration, "line_width")
     scene = _scene_for(image, calibration, seed, color, tolerance, 0.4, None)
     c, r, ink = _seed_point(scene, seed)
     inks, centres = [ink], [(c, r)]
@@ -746,7 +787,8 @@ def trace_curve(image, calibration, seed, *, color=None, tolerance: float = 0.2,
     tolerance : float
         Largest distance of a pixel from the curve-on-paper blend, 0 to 1 (see :func:`~csfmini.digitize.grid.coverage`).
     max_gap : int, optional
-        Most columns [px] crossed without a measurement (default 5 % of the width, >= 40).
+        Most columns [px] crossed without a measurement: a whole number, 0 or more (default 5 % of
+        the width, at least 40).
     min_fraction : float
         As in :func:`~csfmini.digitize.grid.grid_lines`.
     max_text : float, optional
@@ -777,7 +819,9 @@ def trace_curve(image, calibration, seed, *, color=None, tolerance: float = 0.2,
     >>> bool(pts[0, 0] < -9 and pts[-1, 0] > 39)  # the whole x range, through the grid
     True
     """
-    seed = as_array("seed", seed, "1").ravel()[:2]
+    seed = checked_seed(seed)
+    checked_calibration(calibration, "trace_curve")
+    max_gap = checked_max_gap(max_gap)
     view = TraceView(image, calibration)
     scene = _scene_for(view.image, view.calibration, view.inward(seed), color, tolerance, min_fraction, max_text)
     tr = view.outward_trace(trace_path(scene, view.calibration, view.inward(seed), max_gap))
@@ -815,7 +859,11 @@ def trace_curves(image, calibration, seeds, *, color=None, tolerance: float = 0.
     >>> [len(c) > 300 for c in trace_curves(fig["image"], cal, seeds)]
     [True, True, True, True]
     """
-    seeds = [as_array("seeds", s, "1").ravel()[:2] for s in seeds]
+    checked_calibration(calibration, "trace_curves")
+    max_gap = checked_max_gap(max_gap)
+    if isinstance(seeds, (str, bytes)) or not hasattr(seeds, "__len__"):
+        raise DigitizeError(f"seeds must be a sequence of pixels (column, row), got {seeds!r:.60}")
+    seeds = [checked_seed(s, f"seeds[{i}]") for i, s in enumerate(seeds)]
     if not seeds:
         raise DigitizeError("seeds must hold at least one pixel (column, row)")
     scenes: dict = {}

@@ -1,0 +1,104 @@
+"""Bad input to the raster tracer is refused by name (issue 19, class 2 and 6): a seed that is not
+one pixel of two finite real numbers, a ``max_gap`` that is not a whole number of columns 0 or more,
+a calibration that is not a Calibration; for trace_curve, trace_curves, trace_all and line_width.
+Each refusal is a DigitizeError (a ValueError subclass from the digitizer's errors) whose message
+names the argument and the value, never a bare ValueError, OverflowError, IndexError or
+AttributeError from inside."""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+import pytest
+
+from csfmini.digitize import Calibration, DigitizeError, TraceWarning, synthetic_figure, trace_curve, trace_curves
+from csfmini.digitize.calibration import CalibrationError
+from csfmini.digitize.chart import trace_all
+from csfmini.digitize.raster import line_width
+
+
+@pytest.fixture(scope="module")
+def fig():
+    f = synthetic_figure(size=(800, 600), style="catalog")
+    cal = Calibration.from_points(f["corners"]["pixels"], f["corners"]["values"])
+    seed = cal.to_pixels([15.0, float(f["functions"][1](15.0))])
+    return f["image"], cal, seed
+
+
+BAD_SEEDS = [(np.nan, 300.0), (np.inf, 300.0), (400.0, -np.inf), ("a", "b"), (400.0,), [400.0], 400.0, (),
+             ((1, 2), (3, 4)), None, (True, 300), (400 + 1j, 300), (10 ** 400, 300)]
+
+
+def exactly_digitize_error(info) -> None:
+    assert isinstance(info.value, DigitizeError) and isinstance(info.value, ValueError)
+    assert not isinstance(info.value, (OverflowError, IndexError, AttributeError, TypeError))
+
+
+@pytest.mark.parametrize("seed", BAD_SEEDS, ids=repr)
+def test_a_seed_that_is_not_one_finite_pixel_is_refused_by_name(fig, seed):
+    image, cal, _ = fig
+    with pytest.raises(DigitizeError, match=r"^seed must be one pixel \(column, row\): two finite real numbers \[px\], got ") as info:
+        trace_curve(image, cal, seed)
+    exactly_digitize_error(info)
+    with pytest.raises(DigitizeError, match=r"^seed must be one pixel"):
+        line_width(image, seed)
+
+
+@pytest.mark.parametrize("seed", BAD_SEEDS[:8], ids=repr)
+def test_trace_curves_names_the_bad_seed_by_its_index(fig, seed):
+    image, cal, good = fig
+    with pytest.raises(DigitizeError, match=r"^seeds\[1\] must be one pixel \(column, row\): two finite real numbers") as info:
+        trace_curves(image, cal, [good, seed])
+    exactly_digitize_error(info)
+
+
+@pytest.mark.parametrize("seeds", ["ab", 5.0, None], ids=repr)
+def test_trace_curves_refuses_seeds_that_are_not_a_sequence(fig, seeds):
+    image, cal, _ = fig
+    with pytest.raises(DigitizeError, match=r"^seeds must be a sequence of pixels \(column, row\), got "):
+        trace_curves(image, cal, seeds)
+
+
+def test_a_seed_outside_the_image_is_refused_with_the_image_size(fig):
+    image, cal, _ = fig
+    with pytest.raises(DigitizeError, match=r"seed \(column, row\) = \(1e\+300, 300\) must lie inside the image 800 x 600 px"):
+        trace_curve(image, cal, (1e300, 300.0))
+
+
+@pytest.mark.parametrize("max_gap", [-1, -0.0001, 1.5, np.nan, np.inf, "3", True, np.bool_(False), [5]], ids=repr)
+def test_a_max_gap_that_is_not_a_whole_number_of_columns_is_refused(fig, max_gap):
+    """max_gap = -1 used to return 41 of 639 points (issue 19): now every caller refuses it,
+    naming max_gap, the value and the valid range."""
+    image, cal, seed = fig
+    msg = r"^max_gap must be a whole number of pixel columns, 0 or more \(or None for the default\), got "
+    for call in (lambda: trace_curve(image, cal, seed, max_gap=max_gap),
+                 lambda: trace_curves(image, cal, [seed], max_gap=max_gap),
+                 lambda: trace_all(image, cal, max_gap=max_gap)):
+        with pytest.raises(DigitizeError, match=msg) as info:
+            call()
+        exactly_digitize_error(info)
+
+
+def test_whole_number_max_gaps_are_taken(fig):
+    """A float holding a whole number and a numpy integer trace the curve: more than 600 of the
+    800 columns (the plot spans about 700), and both ends at the frame; 0 (no gap crossed) is
+    taken too (the ends then read as a gap: the frame's columns are a gap of one)."""
+    image, cal, seed = fig
+    for max_gap in (40.0, np.int64(40)):
+        pts = trace_curve(image, cal, seed, max_gap=max_gap)
+        assert len(pts) > 600 and pts.complete
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", TraceWarning)
+        assert len(trace_curve(image, cal, seed, max_gap=0)) > 600
+
+
+@pytest.mark.parametrize("calibration", [None, "cal", np.eye(3)], ids=["None", "text", "matrix"])
+def test_a_calibration_that_is_not_one_is_refused_by_name(fig, calibration):
+    """A None calibration used to raise AttributeError from inside (issue 19, class 6)."""
+    image, _, seed = fig
+    for call, who in ((lambda: trace_curve(image, calibration, seed), "trace_curve"),
+                      (lambda: trace_curves(image, calibration, [seed]), "trace_curves"),
+                      (lambda: trace_all(image, calibration), "trace_all")):
+        with pytest.raises(CalibrationError, match=rf"^{who}: calibration must be a Calibration"):
+            call()
