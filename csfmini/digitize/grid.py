@@ -379,6 +379,7 @@ def separate_text(mask, max_size, line_width, grid=None):
         if line_width:
             yy, xx = np.nonzero(piece)
             area = float(len(yy))
+            h, w = sl[0].stop - sl[0].start, sl[1].stop - sl[1].start
             if area > 2:
                 cov = np.cov(np.vstack([xx, yy]).astype(float))
                 lam, vec = np.linalg.eigh(cov)
@@ -389,16 +390,17 @@ def separate_text(mask, max_size, line_width, grid=None):
                 if length >= 1.5 * line_width and 0.6 * line_width <= thick <= 1.6 * line_width and solid:
                     dashes.append((i, sl, piece, cx, cy, vec[:, -1], length))
                     continue  # a dash (unless it turns out to be a glyph, below)
-                h, w = sl[0].stop - sl[0].start, sl[1].stop - sl[1].start
                 if (0.6 * line_width <= min(h, w) and max(h, w) <= 1.8 * line_width + 1
                         and area >= 0.45 * line_width ** 2 and lam[0] >= 0.5 * lam[-1] and area >= 0.52 * h * w):
                     dots.append((i, sl, piece, cx, cy))  # round and filled: a dot of a dotted curve, or a full stop
                     continue
-                if grid is not None and max(h, w) <= 1.8 * line_width + 1 and area >= 0.15 * line_width ** 2:
-                    g = grid[max(0, sl[0].start - 2):sl[0].stop + 2, max(0, sl[1].start - 2):sl[1].stop + 2]
-                    if g.any():
-                        dots.append((i, sl, piece, cx, cy))  # what a grid line left of a dot
-                        continue
+            if grid is not None and area >= 2 and max(h, w) <= 1.8 * line_width + 1:
+                # what a grid line left of a dot: a few pixels beside it (one column of a dot cut in
+                # three by a line as wide as the dot)
+                g = grid[max(0, sl[0].start - 2):sl[0].stop + 2, max(0, sl[1].start - 2):sl[1].stop + 2]
+                if g.any():
+                    dots.append((i, sl, piece, sl[1].start + xx.mean(), sl[0].start + yy.mean()))
+                    continue
         text[sl] |= piece
     # a dash of a patterned curve is continued beyond an end by the curve (a large piece), another
     # dash along the same direction, or a dot; a dash whose neighbours beyond its ends are all

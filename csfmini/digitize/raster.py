@@ -172,6 +172,16 @@ class TraceScene:
         s = slope if self.piece_dot[k] or not np.isfinite(self.piece_slope[k]) else self.piece_slope[k]
         return float(self.piece_cy[k] + s * (c - self.piece_cx[k]))
 
+    def on_dot(self, c: float, r: float) -> bool:
+        """Pixel (c, r) belongs to a dot of a dotted or dash-dot curve (kept by the text removal)."""
+        if self.text is None:
+            return False
+        ci, ri = int(round(c)), int(round(r))
+        if not (0 <= ci < self.W and 0 <= ri < self.H):
+            return False
+        k = self.piece_index[self.piece_label[ri, ci]]
+        return bool(k >= 0 and self.piece_dot[k])
+
     def h_bands(self, c: float) -> list[tuple[float, float]]:
         """Row intervals of the horizontal grid lines in column c."""
         return list(zip(self.band_top[:, c].tolist(), self.band_bot[:, c].tolist()))
@@ -598,13 +608,17 @@ def trace_path(scene: TraceScene, calibration, seed, max_gap: int | None):
         def kept(s):
             before = s[0] == 0 or short_gaps[s[0] - 1]
             after = s[-1] == len(arr) - 1 or short_gaps[s[-1]]
-            return len(s) >= max(3, width) or (before and after and len(s) >= 2)
+            # (what a vertical grid line leaves of a dot may be one column: kept as a dot)
+            return len(s) >= max(3, width) or (before and after and (len(s) >= 2 or all(scene.on_dot(*arr[i, :2]) for i in s)))
         keep = np.concatenate([s for s in seg if kept(s)] or [np.arange(len(arr))])
         arr = arr[np.sort(keep)]
     # the line caps at both ends: trim half a line width plus a column
+    # (an end on a dot is not a cap: a dot's rows are its centre line's)
     trim = int(np.ceil(width / 2)) + 1
     if len(arr) > 2 * trim + 2:
-        inside = (arr[:, 0] >= arr[0, 0] + trim) & (arr[:, 0] <= arr[-1, 0] - trim)
+        t0 = 0 if scene.on_dot(*arr[0, :2]) else trim
+        t1 = 0 if scene.on_dot(*arr[-1, :2]) else trim
+        inside = (arr[:, 0] >= arr[0, 0] + t0) & (arr[:, 0] <= arr[-1, 0] - t1)
         arr = arr[inside]
     pixels = arr[:, :2]
     stops, gap_list = [], []

@@ -32,10 +32,7 @@ from csfmini.errors import InvalidInputError
 
 VARIANTS = {"2000x1500 at 200 dpi, 1.6 pt": dict(), "1600x1200 at 150 dpi, 2.2 pt": dict(size=(1600, 1200), dpi=150, linewidth=2.2)}
 CASES = ("legend_box", "tangent", "on_grid", "dotted", "dashdot", "halftone", "photo", "loglog_minor")
-KNOWN = {  # what the tracer does not yet meet, said here rather than hidden
-    ("dotted", "1600x1200 at 150 dpi, 2.2 pt"): "coverage 96.4 % of 99.2 % visible: the dots that touch a vertical "
-                                                "grid line are lost with it (a hole of about 0.6 % of the x span at each)",
-}
+KNOWN: dict = {}  # what the tracer does not yet meet, said here rather than hidden (none now)
 
 
 def calibration(fig) -> Calibration:
