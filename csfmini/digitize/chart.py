@@ -14,10 +14,9 @@ from __future__ import annotations
 import warnings
 
 import numpy as np
-from scipy import ndimage
 
 from .calibration import DigitizeError, parse_color
-from .grid import TraceView, background_color, descreen_sigma, rgb_image, seed_color
+from .grid import TraceView, background_color, descreen, descreen_sigma, rgb_image, seed_color
 from .raster import TraceScene, TraceWarning, checked_calibration, checked_max_gap, ink_runs, trace_path, traced_curve, warn_stops
 
 __all__ = ["trace_all"]
@@ -134,7 +133,7 @@ def trace_all(image, calibration, *, colors=None, tolerance: float = 0.2, max_ga
         sigmas = [descreen_sigma(img, (c0 + 9 * cc[i], r0 + 9 * rr[i])) for i in pick]
         if sum(sg > 0 for sg in sigmas) >= 2:  # (most ink may be a grid printed in one ink)
             sigma = float(np.median([sg for sg in sigmas if sg > 0]))
-            img = ndimage.gaussian_filter(img, (sigma, sigma, 0)).astype(np.float32)
+            img = descreen(img, sigma)
             probe = TraceScene(img, cal, "black", tolerance, min_fraction, max_text)
     palette = [parse_color(c) for c in colors] if colors is not None else _ink_colors(img, box)
     gap = int(max(40, 0.05 * img.shape[1])) if max_gap is None else int(max_gap)

@@ -119,13 +119,22 @@ def ink_coverage(img: np.ndarray, color, tolerance: float, background=None) -> n
     dd = float(d @ d)
     if dd < 0.01:
         raise ColorNotFoundError(f"color {tuple(np.round(c, 3).tolist())} is the background's colour; pick the curve's colour")
-    rel = img - bg
-    raw = (rel @ (d / np.float32(dd))).astype(np.float32)
-    # squared distance from the blend line (Pythagoras), against tolerance in RGB / sqrt 3
-    off2 = np.einsum("ijk,ijk->ij", rel, rel) - raw * raw * np.float32(dd)
-    a = np.clip(raw, 0.0, 1.0)
-    a[(off2 > np.float32(3.0 * tolerance ** 2)) | (a < 0.08)] = 0.0  # other colours; paper noise and JPEG ringing
-    return a
+    # one product with an orthonormal basis (the blend direction first, two directions across it):
+    # the blend share, and the squared distance off the blend line (Pythagoras)
+    n = (d / np.sqrt(dd)).astype(np.float64)
+    q = np.linalg.qr(np.column_stack([n, np.eye(3)[:, np.argsort(np.abs(n))[:2]]]))[0]
+    q[:, 0] = n
+    basis = (q / np.array([np.sqrt(dd), 1.0, 1.0])).astype(np.float32)
+    p = basis.T @ img.reshape(-1, 3).T  # (3, pixels): each coordinate contiguous
+    o = bg @ basis
+    raw, off2, q2 = p[0] - o[0], p[1] - o[1], p[2] - o[2]
+    off2 *= off2
+    q2 *= q2
+    off2 += q2
+    a = np.clip(raw, np.float32(0.0), np.float32(1.0), out=raw)
+    # other colours (against tolerance in RGB / sqrt 3); paper noise and JPEG ringing
+    a = np.where((off2 > np.float32(3.0 * tolerance ** 2)) | (a < 0.08), np.float32(0.0), a)
+    return a.reshape(img.shape[:2])
 
 
 def _axis_directions(calibration, shape) -> tuple[np.ndarray, np.ndarray]:
@@ -538,8 +547,14 @@ def descreened(image, seed):
     img = rgb_image(image)
     sigma = descreen_sigma(img, seed)
     if sigma:
-        img = ndimage.gaussian_filter(img, (sigma, sigma, 0)).astype(np.float32)
+        img = descreen(img, sigma)
     return img, sigma
+
+
+def descreen(img: np.ndarray, sigma: float) -> np.ndarray:
+    """A halftone print blurred into even colour: a Gaussian of ``sigma`` [px] (to 3 sigma: the
+    rest of its weight, 0.3 %, moves no curve's centre)."""
+    return ndimage.gaussian_filter(img, (sigma, sigma, 0), truncate=3.0).astype(np.float32, copy=False)
 
 
 

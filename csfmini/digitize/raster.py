@@ -46,6 +46,8 @@ True
 
 from __future__ import annotations
 
+import bisect
+import operator
 import warnings
 from dataclasses import dataclass
 
@@ -114,6 +116,21 @@ def ink_runs(col: np.ndarray) -> list[tuple[int, int]]:
     return list(zip(starts.tolist(), ends.tolist()))
 
 
+def byte_runs(b: bytes) -> list[tuple[int, int]]:
+    """:func:`ink_runs` of a short bool column given as bytes (``column.tobytes()``): found by
+    ``bytes.find``, faster than numpy calls on a few dozen values."""
+    runs, n = [], len(b)
+    i = b.find(1)
+    while i >= 0:
+        j = b.find(0, i)
+        if j < 0:
+            runs.append((i, n - 1))
+            break
+        runs.append((i, j - 1))
+        i = b.find(1, j)
+    return runs
+
+
 class TraceScene:
     """What every trace on one image and colour shares: ink, grid, text."""
 
@@ -138,6 +155,10 @@ class TraceScene:
         self.hb = self.grid.get("_horizontal_bounds", [])
         self.vb = self.grid.get("_vertical_bounds", [])
         self.nh, self.nv = self.grid["normal_h"], self.grid["normal_v"]
+        self._nvx, self._nvy = float(self.nv[0]), float(self.nv[1])
+        order = sorted(self.vb)
+        self._vb_lo = [float(lo) for lo, _ in order]
+        self._vb_reach = np.maximum.accumulate([float(hi) for _, hi in order]).tolist() if order else []
         cols = np.arange(self.W, dtype=float)
         if self.hb:
             lo = np.array([b[0] for b in self.hb])[:, None] + 1.0
@@ -195,8 +216,10 @@ class TraceScene:
                 # (a halftone print's black is a grey once descreened)
                 lum = self.image @ np.array([0.299, 0.587, 0.114], np.float32)
                 paper = float(np.median(lum[::7, ::7]))
-                dark = np.clip((paper - lum) / max(paper, 1e-3), 0.0, 1.0) / 0.6
-                dark[dark < 0.5] = 0.0  # darker than 30 % below the paper
+                dark = np.float32(paper) - lum
+                dark *= np.float32(1.0 / (0.6 * max(paper, 1e-3)))
+                np.clip(dark, np.float32(0.0), np.float32(1.0 / 0.6), out=dark)
+                dark = np.where(dark < 0.5, np.float32(0.0), dark)  # darker than 30 % below the paper
                 g = grid_lines(self.image, self.calibration, "black", min_fraction=self.min_fraction, ink=dark)
                 vb = g.get("_vertical_bounds", [])
             hb = self.hb
@@ -217,9 +240,11 @@ class TraceScene:
         return bool(np.isfinite(self._frame[0]))
 
     def in_v_band(self, c: float, r: float, margin: float) -> bool:
-        nx, ny = self.nv
-        s = c * nx + r * ny
-        return any(lo - margin <= s <= hi + margin for lo, hi in self.vb)
+        """Inside a vertical grid line's band (widened by ``margin`` [px]) at pixel (c, r)."""
+        s = c * self._nvx + r * self._nvy
+        # the bands beginning before s + margin: the one reaching farthest among them
+        k = bisect.bisect_right(self._vb_lo, s + margin)
+        return k > 0 and self._vb_reach[k - 1] + margin >= s
 
 
 def _measure(scene: TraceScene, c: int, pred: float, width_v: float | None, allow: float, side: int = 0,
@@ -234,10 +259,10 @@ def _measure(scene: TraceScene, c: int, pred: float, width_v: float | None, allo
     lo, hi = max(0, int(pred) - half), min(H, int(pred) + half + 1)
     if hi - lo < 3:
         return None, "empty"
-    col_a = scene.a[lo:hi, c]
-    runs = ink_runs(scene.cand[lo:hi, c])
+    runs = byte_runs(scene.cand[lo:hi, c].tobytes())
     if not runs:
         return None, "empty"
+    col_a = scene.a[lo:hi, c].tolist()  # (a few dozen values: Python sums beat numpy calls)
     bands = [(b0 - lo, b1 - lo) for b0, b1 in scene.h_bands(c) if b1 >= lo - 2 and b0 <= hi + 2]
     best, near, edge, hidden = None, False, None, False
     dists = scene.candidates = []  # the distances of every run that could be the curve here
@@ -247,19 +272,18 @@ def _measure(scene: TraceScene, c: int, pred: float, width_v: float | None, allo
         # the rows of this run and its fringe, up to halfway to the neighbouring runs
         top = max(0, s - 3, (runs[k - 1][1] + s) // 2 + 1 if k > 0 else 0)
         bot = min(hi - lo - 1, e + 3, (runs[k + 1][0] + e) // 2 if k + 1 < len(runs) else hi - lo - 1)
-        w = col_a[top:bot + 1].astype(float)
-        rr = np.arange(top, bot + 1, dtype=float)
-        ink = float(w.sum())
+        w = col_a[top:bot + 1]
+        ink = sum(w)
         if ink <= 0:
             continue
-        centre = float((w * rr).sum() / ink)
+        centre = top + sum(map(operator.mul, range(len(w)), w)) / ink
         touching = [(b0, b1) for b0, b1 in bands if b1 >= s - 1.5 and b0 <= e + 1.5]
         if touching:
             if width_v is None:
                 continue
             # edges of the dark run by the ink integral (exact for box-filtered or blurred edges)
-            top_edge = (s + 1) + 0.5 - float(col_a[top:s + 2].sum()) if e >= s + 1 else None
-            bot_edge = (e - 1) - 0.5 + float(col_a[e - 1:bot + 1].sum()) if e >= s + 1 else None
+            top_edge = (s + 1) + 0.5 - sum(col_a[top:s + 2]) if e >= s + 1 else None
+            bot_edge = (e - 1) - 0.5 + sum(col_a[e - 1:bot + 1]) if e >= s + 1 else None
             g_top = min(b0 for b0, _ in touching)
             g_bot = max(b1 for _, b1 in touching)
             cands = []
@@ -293,8 +317,8 @@ def _measure(scene: TraceScene, c: int, pred: float, width_v: float | None, allo
                 if ink > width_v:
                     # a label or another curve touching one side: the curve's own edge on the other side
                     # gives its centre (edge -/+ half the width), if that agrees with the prediction
-                    top_edge = (s + 1) + 0.5 - float(col_a[top:s + 2].sum())
-                    bot_edge = (e - 1) - 0.5 + float(col_a[e - 1:bot + 1].sum())
+                    top_edge = (s + 1) + 0.5 - sum(col_a[top:s + 2])
+                    bot_edge = (e - 1) - 0.5 + sum(col_a[e - 1:bot + 1])
                     for sd, cand in ((-1, top_edge + width_v / 2), (1, bot_edge - width_v / 2)):
                         d = abs(cand + lo - pred)
                         if side and sd != side:
