@@ -13,7 +13,8 @@ interpreter that honours clipping paths), for :mod:`csfmini.digitize.pdf` and
   75 000 operators in 1.3 kB). The cross-reference streams read when the file is opened are not
   bounded this way;
 - **clipping**: pdfminer ignores clipping paths; here ``W`` and ``W*`` are kept with the
-  graphics state (``q``/``Q``, into form XObjects), a stroke is cut to the part inside them and
+  graphics state (``q``/``Q``, into form XObjects), a stroke is cut to the part inside them, a
+  fill to its polygon inside them (exact for convex clips such as a frame's rectangle), and
   what the PDF clips away is not data (a form XObject is clipped to its ``/BBox`` too).
 
 May import: numpy and :mod:`csfmini.digitize.calibration` (the errors); pdfplumber and pdfminer
@@ -399,14 +400,73 @@ def _clip_polyline(pts: np.ndarray, clip) -> list[np.ndarray]:
     return [p for p in pieces if len(p) >= 2 and np.ptp(p, axis=0).max() > 1e-9]
 
 
+def _convex(poly: np.ndarray) -> bool:
+    """Whether a closed polygon (vertices in order, not repeated at the end) is convex."""
+    e = np.roll(poly, -1, axis=0) - poly
+    turn = e[:, 0] * np.roll(e, -1, axis=0)[:, 1] - e[:, 1] * np.roll(e, -1, axis=0)[:, 0]
+    scale = max(float(np.abs(e).max()), 1e-12) ** 2
+    turn = turn[np.abs(turn) > 1e-9 * scale]
+    return len(turn) > 0 and bool((turn > 0).all() or (turn < 0).all())
+
+
+def _ring(poly: np.ndarray) -> np.ndarray:
+    """A polygon's vertices without the closing repeat and without consecutive duplicates."""
+    keep = np.ones(len(poly), bool)
+    keep[1:] = np.abs(np.diff(poly, axis=0)).max(axis=1) > 1e-9
+    poly = poly[keep]
+    if len(poly) > 1 and np.abs(poly[0] - poly[-1]).max() <= 1e-9:
+        poly = poly[:-1]
+    return poly
+
+
+def _clip_polygon(poly: np.ndarray, clip):
+    """A filled subpath (closed, device space) cut to every clipping region (Sutherland-Hodgman),
+    or None when a region is not one convex polygon (then it cannot be cut exactly here)."""
+    out = _ring(poly)
+    for polys, _ in clip:
+        if len(polys) != 1:
+            return None
+        window = _ring(polys[0])
+        if len(window) < 3 or not _convex(window):
+            return None
+        area = float(np.sum(window[:, 0] * np.roll(window[:, 1], -1) - np.roll(window[:, 0], -1) * window[:, 1]))
+        sign = 1.0 if area > 0 else -1.0  # inside: left of each edge of a counter-clockwise window
+        for a, b in zip(window, np.roll(window, -1, axis=0)):
+            if len(out) == 0:
+                return out
+            side = sign * ((b[0] - a[0]) * (out[:, 1] - a[1]) - (b[1] - a[1]) * (out[:, 0] - a[0]))
+            nxt = np.roll(out, -1, axis=0)
+            side_n = np.roll(side, -1)
+            pts = []
+            for p, q, sp, sq in zip(out, nxt, side, side_n):
+                if sp >= 0:
+                    pts.append(p)
+                if (sp >= 0) != (sq >= 0) and sp != sq:
+                    pts.append(p + (sp / (sp - sq)) * (q - p))  # where the edge p-q crosses the window's edge
+            out = _ring(np.asarray(pts)) if pts else np.zeros((0, 2))
+    return out
+
+
+def _to_user(pts: np.ndarray, ctm):
+    """Device-space points back to user space (None when the CTM is singular)."""
+    a, b, c, d, e, f = (float(v) for v in ctm)
+    det = a * d - b * c
+    if abs(det) <= 1e-12:
+        return None
+    x, y = pts[:, 0] - e, pts[:, 1] - f
+    return (d * x - c * y) / det, (-b * x + a * y) / det
+
+
 def _layout(pg):
     """pdfplumber's layout of a page, read by an interpreter that honours clipping paths.
 
     pdfminer ignores ``W`` and ``W*``: a stroke that the PDF clips away would come back as data.
     Here every clipping path (its subpaths in device space, with the ``q``/``Q`` state and into
     form XObjects, which are also clipped to their ``/BBox``) is kept; a stroked path is cut to the part inside every clipping path (its
-    Béziers sampled at BEZIER_SAMPLES points when it is cut), and a filled path wholly outside is
-    dropped.
+    Béziers sampled at BEZIER_SAMPLES points when it is cut); a filled-only path (``f``, ``F``,
+    ``f*``) is cut to its polygon's intersection with the clipping paths when they are convex (a
+    rectangle, a frame: exact), else kept whole where it overlaps them and dropped where it does
+    not; a path both filled and stroked (``B``, ``B*``) wholly outside is dropped.
     """
     from pdfminer.pdfinterp import PDFPageInterpreter
     from pdfplumber.page import PDFPageAggregatorWithMarkedContent
@@ -470,7 +530,7 @@ def _layout(pg):
             super().do_n()
             self._clip_now()
 
-        def _paint(self, paint, stroke_only: bool):
+        def _paint(self, paint, stroke_only: bool, fill_only: bool = False):
             if self.clip and self.curpath:
                 subs = _flatten(self.curpath, self.ctm)
                 allpts = np.vstack([p for p, _ in subs]) if subs else np.zeros((0, 2))
@@ -478,32 +538,65 @@ def _layout(pg):
                 for region in self.clip:
                     inside &= _in_region(allpts, region)
                 if not inside.all() and stroke_only:
-                    a, b, c, d, e, f = (float(v) for v in self.ctm)
-                    det = a * d - b * c
                     path = []
                     for p, _ in subs:
-                        for piece in (_clip_polyline(p, self.clip) if abs(det) > 1e-12 else []):
-                            x, y = piece[:, 0] - e, piece[:, 1] - f
-                            ux, uy = (d * x - c * y) / det, (-b * x + a * y) / det  # back to user space
+                        for piece in _clip_polyline(p, self.clip):
+                            user = _to_user(piece, self.ctm)
+                            if user is None:
+                                continue
+                            ux, uy = user
                             path.append(("m", float(ux[0]), float(uy[0])))
                             path += [("l", float(u), float(v)) for u, v in zip(ux[1:], uy[1:])]
                     self.curpath = path
+                elif not inside.all() and fill_only:
+                    self.curpath = self._clipped_fill(subs)
+                elif not inside.all() and not self._clipped_fill(subs):
+                    self.curpath = []  # filled and stroked (B, B*) wholly outside the clip
             if self.curpath:
                 paint()
             self.curpath = []
             self._clip_now()
 
+        def _clipped_fill(self, subs) -> list:
+            """The subpaths of a fill-only path cut to the clip: each one's polygon intersected
+            with the clipping regions when they are convex (a rectangle, as charts clip to their
+            frame); otherwise a subpath is kept whole if it overlaps the clip (a vertex of either
+            inside the other) and dropped if not."""
+            path = []
+            for p, _ in subs:
+                cut = _clip_polygon(p, self.clip)
+                if cut is None:
+                    ring = _ring(p)
+                    inside = np.ones(len(ring), bool)
+                    for region in self.clip:
+                        inside &= _in_region(ring, region)
+                    corners = [v for polys, _ in self.clip for q in polys for v in q]
+                    if not (inside.any() or (len(ring) >= 3 and len(corners)
+                                             and _in_region(np.asarray(corners), ([ring], False)).any())):
+                        continue
+                    cut = ring
+                if len(cut) < 3:
+                    continue
+                user = _to_user(cut, self.ctm)
+                if user is None:
+                    continue
+                ux, uy = user
+                path.append(("m", float(ux[0]), float(uy[0])))
+                path += [("l", float(u), float(v)) for u, v in zip(ux[1:], uy[1:])]
+                path.append(("h",))
+            return path
+
         def do_S(self):
             self._paint(super().do_S, True)
 
         def do_f(self):
-            self._paint(super().do_f, False)
+            self._paint(super().do_f, False, True)
 
         def do_F(self):
-            self._paint(super().do_f, False)
+            self._paint(super().do_f, False, True)
 
         def do_f_a(self):
-            self._paint(super().do_f_a, False)
+            self._paint(super().do_f_a, False, True)
 
         def do_B(self):
             self._paint(super().do_B, False)
