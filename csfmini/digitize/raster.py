@@ -615,10 +615,10 @@ def trace_path(scene: TraceScene, calibration, seed, max_gap: int | None):
     left, stop_l, gaps_l = _walk(scene, near[::-1] if not right else (near + right[:12])[::-1], -1, width, gap, slope0)
     # a search across a long gap predicts the path from the curve's curvature: where one side had
     # too few points of its own for that, it searches again with the other side's points before it
-    if stop_r[0] == "gap too long" and len(right) < 200 and left:
+    if stop_r[0] in ("gap too long", "ambiguous") and len(right) < 200 and left:
         more, stop_r, g = _walk(scene, left[::-1] + near + right, +1, width, gap, slope0)
         right, gaps_r = right + more, gaps_r + g
-    if stop_l[0] == "gap too long" and len(left) < 200 and right:
+    if stop_l[0] in ("gap too long", "ambiguous") and len(left) < 200 and right:
         more, stop_l, g = _walk(scene, (left[::-1] + near + right)[::-1], -1, width, gap, slope0)
         left, gaps_l = left + more, gaps_l + g
     pts = sorted(left[::-1] + near + right)

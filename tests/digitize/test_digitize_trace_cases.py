@@ -105,6 +105,22 @@ def test_the_legend_box_gap_is_bridged_and_reported():
         assert trace_curve(fig["image"], cal, click(fig, cal, k)).gaps == ()
 
 
+@pytest.mark.parametrize("x_click", [-8.0, 0.0, 3.0, 20.0, 30.0])
+def test_the_legend_box_is_bridged_wherever_the_curve_is_clicked(x_click):
+    """Clicked far from the box (x = 3: the walk towards it had under 200 points of its own to
+    predict the path, and beyond the box the curve and the box's corner were equally near the
+    prediction, 'ambiguous'), the search is repeated with the points of the other side: one gap,
+    x = 8 to 18 within half a unit, both ends at the frame, and the targets."""
+    fig = hard_case_figure("legend_box")
+    cal = calibration(fig)
+    seed = cal.to_pixels([x_click, float(fig["functions"][1](x_click))]) + np.array([1.2, -1.4])
+    pts = trace_curve(fig["image"], cal, seed)
+    (gap,) = pts.gaps
+    assert abs(gap.start_value[0] - 8.0) <= 0.5 and abs(gap.end_value[0] - 18.0) <= 0.5
+    rms, worst, cov, visible = measures(fig, 1, pts)
+    assert pts.complete and rms <= 1e-3 and worst <= 5e-3 and cov >= visible - 0.03, (rms, worst, cov, visible)
+
+
 def test_tangent_curves_each_keep_their_own_and_trace_curves_takes_one_seed_each():
     """Two curves touching at x = 15 with the same slope: each trace stays on its own curve (the
     upper one above, the lower one below: within 0.5 % of span everywhere), and trace_curves
