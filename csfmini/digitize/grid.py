@@ -399,8 +399,11 @@ def separate_text(mask, max_size, line_width, grid=None):
                 if length >= 1.5 * line_width and 0.6 * line_width <= thick <= 1.6 * line_width and solid:
                     dashes.append((i, sl, piece, cx, cy, vec[:, -1], length))
                     continue  # a dash (unless it turns out to be a glyph, below)
+                # round: by its moments, or (a dot of a few pixels, whose moments the pixel grid
+                # distorts: 3 x 2 px) by its box, square to a pixel
                 if (0.6 * line_width <= min(h, w) and max(h, w) <= 1.8 * line_width + 1
-                        and area >= 0.45 * line_width ** 2 and lam[0] >= 0.5 * lam[-1] and area >= 0.52 * h * w):
+                        and area >= 0.45 * line_width ** 2 and (lam[0] >= 0.5 * lam[-1] or abs(h - w) <= 1)
+                        and area >= 0.52 * h * w):
                     dots.append((i, sl, piece, cx, cy))  # round and filled: a dot of a dotted curve, or a full stop
                     continue
             if grid is not None and area >= 2 and max(h, w) <= 1.8 * line_width + 1:

@@ -90,6 +90,22 @@ def test_every_hard_case_meets_the_targets_and_reaches_the_frame(case):
         assert (np.diff(pts[:, 0]) > 0).all()
 
 
+@pytest.mark.parametrize("kw", [dict(size=(1200, 900), dpi=120, linewidth=1.6), dict(size=(1600, 1200), dpi=150, linewidth=1.2),
+                                dict(size=(1800, 1350), dpi=180, linewidth=2.8), dict(size=(2400, 1800), dpi=240, linewidth=2.0)],
+                         ids=lambda kw: f"{kw['dpi']} dpi, {kw['linewidth']} pt")
+def test_dotted_curves_of_other_dot_sizes_meet_the_targets(kw):
+    """Not tuned to the two variants above: dots of 2.5 to 7 px (1.2 pt at 150 dpi to 2.8 pt at
+    180 dpi). Dots under 3 px are a few pixels (3 x 2) whose moments the pixel grid distorts; they
+    must still count as dots, not as text (half the curve was lost as text before)."""
+    fig = hard_case_figure("dotted", **kw)
+    cal = calibration(fig)
+    for k in range(len(fig["functions"])):
+        pts = trace_curve(fig["image"], cal, click(fig, cal, k))
+        rms, worst, cov, visible = measures(fig, k, pts)
+        assert rms <= 1e-3 and worst <= 5e-3 and cov >= visible - 0.03, (k, rms, worst, cov, visible)
+        assert pts.complete, pts.report()
+
+
 def test_the_legend_box_gap_is_bridged_and_reported():
     """The middle curve is hidden by the box from where it enters (x = 8) to where it leaves (18):
     one gap, from the last point before the box to the first after it (within half a unit, the
