@@ -402,13 +402,19 @@ def _line_fit(points) -> tuple[float, float]:
     return slope, (sy - slope * sx) / n
 
 
-def _path_fit(pts: list, direction: int):
-    """The curve's path ahead of its last points: a quadratic over the last 120 points where they span
-    60 columns or more (the curvature carries the prediction across a long gap), else a straight
-    line through the last 12. Returns f(column) -> (row, slope)."""
+def fit_window(width: int) -> int:
+    """How many of a curve's last points predict its path across a long gap: a tenth of the image
+    width [px] (the same stretch of the chart at any resolution), at least 60."""
+    return max(60, int(0.1 * width))
+
+
+def _path_fit(pts: list, direction: int, window: int = 200):
+    """The curve's path ahead of its last points: a quadratic over the last ``window`` points where
+    they span 60 columns or more (the curvature carries the prediction across a long gap), else a
+    straight line through the last 12. Returns f(column) -> (row, slope)."""
     slope, icpt = _line_fit(pts[-12:])
     c_last = pts[-1][0]
-    arr = np.array(pts[-200:], float)
+    arr = np.array(pts[-window:], float)
     q = 0.0
     if len(arr) >= 30 and np.ptp(arr[:, 0]) >= 60:
         x = arr[:, 0] - c_last
@@ -446,7 +452,7 @@ def _walk(scene: TraceScene, start: list, direction: int, width_v: float, max_ga
             break
         if searching or (gap and gap > 2 * width_v + 4):
             if fit is None:
-                fit = _path_fit(pts, direction)
+                fit = _path_fit(pts, direction, fit_window(scene.W))
             pred, slope = fit(c)
         else:
             fit = None
@@ -459,7 +465,7 @@ def _walk(scene: TraceScene, start: list, direction: int, width_v: float, max_ga
                 pred = pts[-1][1] + slope0 * (c - pts[-1][0])
         wv = width_v * np.sqrt(1 + slope ** 2)
         if searching:  # a cone around the predicted path
-            allow = max(2.0, 0.5 * wv) + 0.05 * gap
+            allow = max(2.0, 0.5 * wv) + 0.08 * gap
         else:
             allow = max(2.0, 0.5 * wv) + 0.03 * gap + 0.0005 * gap ** 2
         if not (0 <= pred < scene.H) or (gap and not scene.inside_frame(c, pred)):
@@ -615,10 +621,11 @@ def trace_path(scene: TraceScene, calibration, seed, max_gap: int | None):
     left, stop_l, gaps_l = _walk(scene, near[::-1] if not right else (near + right[:12])[::-1], -1, width, gap, slope0)
     # a search across a long gap predicts the path from the curve's curvature: where one side had
     # too few points of its own for that, it searches again with the other side's points before it
-    if stop_r[0] in ("gap too long", "ambiguous") and len(right) < 200 and left:
+    window = fit_window(scene.W)
+    if stop_r[0] in ("gap too long", "ambiguous") and len(right) < window and left:
         more, stop_r, g = _walk(scene, left[::-1] + near + right, +1, width, gap, slope0)
         right, gaps_r = right + more, gaps_r + g
-    if stop_l[0] in ("gap too long", "ambiguous") and len(left) < 200 and right:
+    if stop_l[0] in ("gap too long", "ambiguous") and len(left) < window and right:
         more, stop_l, g = _walk(scene, (left[::-1] + near + right)[::-1], -1, width, gap, slope0)
         left, gaps_l = left + more, gaps_l + g
     pts = sorted(left[::-1] + near + right)
