@@ -505,7 +505,8 @@ def descreen_sigma(img: np.ndarray, seed) -> float:
     Ink pixels of one colour lie on the line from the paper to that colour (anti-aliasing only
     moves them along it); a CMYK halftone's pixels are each one ink or an overlap, far off any one
     such line (median distance off it 0.06 or more), and neighbouring ink pixels differ (median
-    0.2 or more; two solid colours in the patch differ only where they meet). The smallest blur that brings it below 0.04 is used.
+    0.12 or more: 0.18 where the dots are large, a coarse screen; two solid colours in the patch
+    differ only where they meet, a median near 0). The smallest blur that brings it below 0.04 is used.
     """
     from scipy import ndimage as ndi
 
@@ -527,7 +528,7 @@ def descreen_sigma(img: np.ndarray, seed) -> float:
         off = core[ink] - np.outer(core[ink] @ u, u)
         return float(np.median(np.linalg.norm(off, axis=1)))
 
-    if spread(block) < 0.06 or _pixel_contrast(block[max(0, r - r0 - 7):r - r0 + 8, max(0, c - c0 - 7):c - c0 + 8], bg) < 0.2:
+    if spread(block) < 0.06 or _pixel_contrast(block[max(0, r - r0 - 7):r - r0 + 8, max(0, c - c0 - 7):c - c0 + 8], bg) < 0.12:
         return 0.0
     for sigma in (1.0, 1.5, 2.0, 3.0):
         if spread(ndi.gaussian_filter(block, (sigma, sigma, 0))) < 0.04:

@@ -212,19 +212,22 @@ class TraceScene:
         if self._frame is None:  # the frame in black, whatever the curve's colour (found once, when first asked)
             vb = self.vb
             if self.calibration is not None and not self.dark:
-                # the frame is the darkest long line: darkness against the paper, whatever its hue
-                # (a halftone print's black is a grey once descreened)
+                # the frame is the outermost long line dark against the paper, whatever its hue (a
+                # halftone print's thin black frame is a light grey once descreened, 20 to 30 % below
+                # the paper; grey grid lines counted too only repeat the frame's outermost lines)
                 lum = self.image @ np.array([0.299, 0.587, 0.114], np.float32)
                 paper = float(np.median(lum[::7, ::7]))
                 dark = np.float32(paper) - lum
-                dark *= np.float32(1.0 / (0.6 * max(paper, 1e-3)))
-                np.clip(dark, np.float32(0.0), np.float32(1.0 / 0.6), out=dark)
-                dark = np.where(dark < 0.5, np.float32(0.0), dark)  # darker than 30 % below the paper
+                dark *= np.float32(1.0 / (0.4 * max(paper, 1e-3)))
+                np.clip(dark, np.float32(0.0), np.float32(1.0 / 0.4), out=dark)
+                dark = np.where(dark < 0.5, np.float32(0.0), dark)  # darker than 20 % below the paper
                 g = grid_lines(self.image, self.calibration, "black", min_fraction=self.min_fraction, ink=dark)
-                vb = g.get("_vertical_bounds", [])
+                # (where the dark lines are too broken to be found, a dotted chain of halftone dots,
+                # the lines of the curve's own colour stand in)
+                vb = g.get("_vertical_bounds", []) if len(g.get("_vertical_bounds", [])) >= 2 else vb
             hb = self.hb
             if self.calibration is not None and not self.dark:
-                hb = g.get("_horizontal_bounds", [])
+                hb = g.get("_horizontal_bounds", []) if len(g.get("_horizontal_bounds", [])) >= 2 else hb
             self._frame = (min(lo for lo, _ in vb), max(hi for _, hi in vb)) if len(vb) >= 2 else (-np.inf, np.inf)
             self._hframe = (min(lo for lo, _ in hb), max(hi for _, hi in hb)) if len(hb) >= 2 else (-np.inf, np.inf)
         nx, ny = self.nv

@@ -95,26 +95,24 @@ OTHER_VARIANTS = {"1200x900 at 120 dpi, 1.6 pt": dict(size=(1200, 900), dpi=120,
                   "1800x1350 at 180 dpi, 2.8 pt": dict(size=(1800, 1350), dpi=180, linewidth=2.8),
                   "2400x1800 at 240 dpi, 2.0 pt": dict(size=(2400, 1800), dpi=240, linewidth=2.0)}
 KNOWN_OTHER = {  # what the tracer does not yet meet at these resolutions, said here rather than hidden
-    ("halftone", "1200x900 at 120 dpi, 1.6 pt"): "the frame is not found in the descreened print (its thin black "
-                                                 "line turns light grey): the ends stop as 'gap too long' / 'image edge'",
-    ("halftone", "1800x1350 at 180 dpi, 2.8 pt"): "the frame is not found in the descreened print, and curve 2 "
-                                                  "(orange) stops near its seed (coverage 5 %)",
-    ("halftone", "2400x1800 at 240 dpi, 2.0 pt"): "curve 2 (orange) stops near its seed (coverage 10 %), "
-                                                  "cause not yet found",
-    ("on_grid", "1800x1350 at 180 dpi, 2.8 pt"): "curve 0 where it joins the 80 % grid line: max error 0.83 % of span",
-    ("on_grid", "1600x1200 at 150 dpi, 1.2 pt"): "a click on the curve lying along the 60 % grid line finds no clear column "
-                                                 "within 80 px (the 1.2 pt line is thinner than the test of its edges needs)",
+    ("on_grid", "1800x1350 at 180 dpi, 2.8 pt"): "curve 0 where it joins the 80 % grid line: max error 0.83 % of span "
+                                                 "(cause not yet found)",
+    ("on_grid", "1600x1200 at 150 dpi, 1.2 pt"): "a click on the curve where it lies along the 60 % grid line is refused: "
+                                                 "no clear column within 80 px, and its edges are not found (cause not yet found)",
 }
 
 
 @pytest.mark.parametrize("variant", list(OTHER_VARIANTS))
-@pytest.mark.parametrize("name", ["legend_box", "tangent", "on_grid", "dotted", "dashdot", "halftone", "photo", "loglog_minor"])
+@pytest.mark.parametrize("name", ["legend_box", "tangent", "on_grid", "dotted", "dashdot", "halftone", "photo", "loglog_minor", "colors"])
 def test_other_resolutions_and_line_widths_meet_the_targets(name, variant):
     """Not tuned to the two variants above: each case at four more resolutions and line widths
     (lines of 2.5 to 9.3 px). Among what this found: dots under 3 px (a few pixels, 3 x 2, whose
     moments the pixel grid distorts) were lost as text, and across a legend box at 120 dpi the
     path was predicted from too long a stretch of the curve (a fixed 200 points, not a share of
-    the chart) and missed the curve beyond it."""
+    the chart) and missed the curve beyond it; a halftone's thin frame at 120 and 180 dpi was
+    too light or too broken once descreened to be found (the ends stopped short of it), and an
+    orange curve on a coarse screen (large dots: neighbouring pixels often in one dot) was not
+    seen as a halftone at all."""
     if (name, variant) in KNOWN_OTHER:
         pytest.xfail(KNOWN_OTHER[(name, variant)])
     fig = hard_case_figure(name, **OTHER_VARIANTS[variant])
