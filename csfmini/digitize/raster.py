@@ -343,10 +343,12 @@ def _measure(scene: TraceScene, c: int, pred: float, width_v: float | None, allo
     return (best[1], best[2]), "ok"
 
 
-def _seed_point(scene: TraceScene, seed, radius: int = 12, reach: int = 80):
+def _seed_point(scene: TraceScene, seed, radius: int = 12, reach: int | None = None):
     """The clean run nearest the seed: (column, centre, ink). Where the seed sits on a grid line,
-    the nearest column (within ``reach``) where the curve is clear of it."""
+    the nearest column (within ``reach``, default 7 % of the image width and at least 80 px) where
+    the curve is clear of it."""
     c0, r0 = float(seed[0]), float(seed[1])
+    reach = max(80, int(0.07 * scene.W)) if reach is None else reach
     if not (0 <= c0 < scene.W and 0 <= r0 < scene.H):
         raise DigitizeError(f"seed (column, row) = ({c0:g}, {r0:g}) must lie inside the image {scene.W} x {scene.H} px")
     for dc in sorted(range(-reach, reach + 1), key=abs):

@@ -97,8 +97,6 @@ OTHER_VARIANTS = {"1200x900 at 120 dpi, 1.6 pt": dict(size=(1200, 900), dpi=120,
 KNOWN_OTHER = {  # what the tracer does not yet meet at these resolutions, said here rather than hidden
     ("on_grid", "1800x1350 at 180 dpi, 2.8 pt"): "curve 0 where it joins the 80 % grid line: max error 0.83 % of span "
                                                  "(cause not yet found)",
-    ("on_grid", "1600x1200 at 150 dpi, 1.2 pt"): "a click on the curve where it lies along the 60 % grid line is refused: "
-                                                 "no clear column within 80 px, and its edges are not found (cause not yet found)",
 }
 
 
@@ -112,7 +110,9 @@ def test_other_resolutions_and_line_widths_meet_the_targets(name, variant):
     the chart) and missed the curve beyond it; a halftone's thin frame at 120 and 180 dpi was
     too light or too broken once descreened to be found (the ends stopped short of it), and an
     orange curve on a coarse screen (large dots: neighbouring pixels often in one dot) was not
-    seen as a halftone at all."""
+    seen as a halftone at all; a click on a 1.2 pt curve where it lies along a grid line (0.4 px
+    of it each side of the line) was refused, the clear stretch of the curve being farther than
+    80 px at 150 dpi (now 7 % of the width)."""
     if (name, variant) in KNOWN_OTHER:
         pytest.xfail(KNOWN_OTHER[(name, variant)])
     fig = hard_case_figure(name, **OTHER_VARIANTS[variant])
