@@ -322,11 +322,15 @@ def _measure(scene: TraceScene, c: int, pred: float, width_v: float | None, allo
                     # gives its centre (edge -/+ half the width), if that agrees with the prediction
                     top_edge = (s + 1) + 0.5 - sum(col_a[top:s + 2])
                     bot_edge = (e - 1) - 0.5 + sum(col_a[e - 1:bot + 1])
+                    tol = min(allow, max(1.5, 0.4 * width_v))
+                    both = {sd: abs(cand + lo - pred) for sd, cand in ((-1, top_edge + width_v / 2), (1, bot_edge - width_v / 2))}
                     for sd, cand in ((-1, top_edge + width_v / 2), (1, bot_edge - width_v / 2)):
-                        d = abs(cand + lo - pred)
-                        if side and sd != side:
-                            continue  # past a touch, the curve keeps to the side it came along
-                        if d <= min(allow, max(1.5, 0.4 * width_v)) and (edge is None or d < edge[0]):
+                        d = both[sd]
+                        # past a touch, the curve keeps to the side it came along; unless the other
+                        # side is clearly nearer the prediction: past a crossing the sides swap
+                        if side and sd != side and not (d <= tol and d < both[side] - max(1.0, 0.15 * width_v)):
+                            continue
+                        if d <= tol and (edge is None or d < edge[0]):
                             edge = (d, cand + lo, width_v, sd)
             continue
         d = abs(centre + lo - pred)

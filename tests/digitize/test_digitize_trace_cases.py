@@ -94,10 +94,7 @@ OTHER_VARIANTS = {"1200x900 at 120 dpi, 1.6 pt": dict(size=(1200, 900), dpi=120,
                   "1600x1200 at 150 dpi, 1.2 pt": dict(size=(1600, 1200), dpi=150, linewidth=1.2),
                   "1800x1350 at 180 dpi, 2.8 pt": dict(size=(1800, 1350), dpi=180, linewidth=2.8),
                   "2400x1800 at 240 dpi, 2.0 pt": dict(size=(2400, 1800), dpi=240, linewidth=2.0)}
-KNOWN_OTHER = {  # what the tracer does not yet meet at these resolutions, said here rather than hidden
-    ("on_grid", "1800x1350 at 180 dpi, 2.8 pt"): "curve 0 where it joins the 80 % grid line: max error 0.83 % of span "
-                                                 "(cause not yet found)",
-}
+KNOWN_OTHER: dict = {}  # what the tracer does not yet meet at these resolutions, said here rather than hidden (none now)
 
 
 @pytest.mark.parametrize("variant", list(OTHER_VARIANTS))
@@ -112,7 +109,8 @@ def test_other_resolutions_and_line_widths_meet_the_targets(name, variant):
     orange curve on a coarse screen (large dots: neighbouring pixels often in one dot) was not
     seen as a halftone at all; a click on a 1.2 pt curve where it lies along a grid line (0.4 px
     of it each side of the line) was refused, the clear stretch of the curve being farther than
-    80 px at 150 dpi (now 7 % of the width)."""
+    80 px at 150 dpi (now 7 % of the width); and past a crossing of two 7 px lines the trace kept
+    to the edge it had followed at the crossing, though the sides swap there (0.8 % of span)."""
     if (name, variant) in KNOWN_OTHER:
         pytest.xfail(KNOWN_OTHER[(name, variant)])
     fig = hard_case_figure(name, **OTHER_VARIANTS[variant])
