@@ -14,10 +14,8 @@ reaches the frame at both ends (pytest turns the TraceWarning of a stop short of
 
 from __future__ import annotations
 
-import io
 import pickle
 import re
-import warnings
 
 import numpy as np
 import pytest
