@@ -16,7 +16,7 @@ import warnings
 import numpy as np
 
 from .calibration import DigitizeError, parse_color
-from .grid import TraceView, background_color, descreen, descreen_sigma, rgb_image, seed_color
+from .grid import TraceView, background_color, checked_share, descreen, descreen_sigma, rgb_image, seed_color
 from .raster import TraceScene, TraceWarning, checked_calibration, checked_max_gap, ink_runs, trace_path, traced_curve, warn_stops
 
 __all__ = ["trace_all"]
@@ -113,8 +113,7 @@ def trace_all(image, calibration, *, colors=None, tolerance: float = 0.2, max_ga
     >>> len(curves), [bool(abs(c[:, 1] - f(c[:, 0])).max() < 0.3) for c, f in zip(curves, fig["functions"])]  # %, 500 ... 3500 r/min
     (4, [True, True, True, True])
     """
-    if not (0 < min_length <= 1):
-        raise DigitizeError(f"min_length must lie in (0, 1] (a share of the plot width), got {min_length!r}")
+    checked_share("min_length", min_length, "a share of the plot width")
     checked_calibration(calibration, "trace_all")
     max_gap = checked_max_gap(max_gap)
     view = TraceView(image, calibration)

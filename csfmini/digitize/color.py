@@ -7,7 +7,8 @@ from __future__ import annotations
 import numpy as np
 from scipy import ndimage
 
-from .calibration import AmbiguousCurveError, Calibration, ColorNotFoundError, DigitizeError, parse_color
+from .calibration import AmbiguousCurveError, Calibration, CalibrationError, ColorNotFoundError, DigitizeError, parse_color
+from .grid import checked_share, checked_whole, real_number
 
 __all__ = ["find_curves", "trace_color"]
 
@@ -17,11 +18,16 @@ def _color_mask(image: np.ndarray, color, tolerance: float, mask=None, box=None)
     if img.ndim != 3 or img.shape[2] < 3:
         raise DigitizeError(f"image must be an (H, W, 3) RGB array, got shape {img.shape}")
     c = parse_color(color).astype(np.float32)
-    if not (0 < tolerance <= 1):
-        raise DigitizeError(f"tolerance must lie in (0, 1] (RGB distance / sqrt 3), got {tolerance!r}")
+    checked_share("tolerance", tolerance, "RGB distance / sqrt 3")
     region = (slice(None), slice(None))
     offset = (0, 0)
     if box is not None:
+        try:
+            ok = len(box) == 4 and all(real_number(v) and np.isfinite(v) for v in box)
+        except TypeError:
+            ok = False
+        if not ok:
+            raise DigitizeError(f"box must be four finite pixel coordinates (x0, y0, x1, y1) [px], got {box!r}")
         x0, y0, x1, y1 = (int(round(v)) for v in box)
         if not (0 <= x0 < x1 <= img.shape[1] and 0 <= y0 < y1 <= img.shape[0]):
             raise DigitizeError(f"box (x0, y0, x1, y1) = {tuple(box)} must lie inside the image {img.shape[1]} x {img.shape[0]} px")
@@ -103,7 +109,7 @@ def find_curves(image, color, *, tolerance: float = 0.15, mask=None, box=None, m
     1
     """
     match, _, _, (ox, oy) = _color_mask(image, color, tolerance, mask, box)
-    _, chains = _chains(match, min_pixels, max_gap)
+    _, chains = _chains(match, checked_whole("min_pixels", min_pixels, 1, "pixels"), checked_whole("max_gap", max_gap, 0, "pixel columns"))
     return [dict(x0=ch[0]["x0"] + ox, x1=ch[-1]["x1"] + ox, y_mean=float(np.mean([c["y_mean"] for c in ch])) + oy,
                  pixels=sum(c["count"] for c in ch)) for ch in chains]
 
@@ -159,6 +165,11 @@ def trace_color(image, color, calibration: Calibration, tolerance: float = 0.15,
     >>> bool(abs(points[:, 1] - fig["functions"][0](points[:, 0])).max() < 0.3)  # % efficiency
     True
     """
+    if not isinstance(calibration, Calibration):
+        raise CalibrationError(f"trace_color: calibration must be a Calibration (Calibration.from_points(pixels, values)), "
+                               f"got {type(calibration).__name__} {calibration!r:.60}")
+    min_pixels = checked_whole("min_pixels", min_pixels, 1, "pixels")
+    max_gap = checked_whole("max_gap", max_gap, 0, "pixel columns")
     match, dist, tol, (ox, oy) = _color_mask(image, color, tolerance, mask, box)
     labels, chains = _chains(match, min_pixels, max_gap)
     if not chains:
@@ -170,9 +181,10 @@ def trace_color(image, color, calibration: Calibration, tolerance: float = 0.15,
             raise AmbiguousCurveError(f"{len(chains)} curves have color {color!r} ({found}); pass component=0..{len(chains) - 1}, a mask or a box")
         chain = chains[0]
     else:
-        if not 0 <= component < len(chains):
-            raise DigitizeError(f"component must lie in 0..{len(chains) - 1} ({len(chains)} curves of this colour), got {component!r}")
-        chain = chains[component]
+        if not (real_number(component) and float(component).is_integer() and 0 <= component < len(chains)):
+            raise DigitizeError(f"component must lie in 0..{len(chains) - 1} (a whole number; {len(chains)} curves of this "
+                                f"colour), got {component!r}")
+        chain = chains[int(component)]
     keep = np.isin(labels, [c["label"] for c in chain])
     weight = np.where(keep, 1.0 - dist / tol + 1e-3, 0.0)
     rows = np.arange(match.shape[0], dtype=float)[:, None]

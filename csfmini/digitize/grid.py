@@ -58,6 +58,26 @@ def rgb_image(image) -> np.ndarray:
     return img
 
 
+def real_number(value) -> bool:
+    """A real number (int or float, numpy's too), not a bool, a string or a complex number."""
+    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_))
+
+
+def checked_share(name: str, value, what: str) -> float:
+    """``value`` as a float in (0, 1], else a DigitizeError naming ``name``, the value and the range."""
+    if not (real_number(value) and 0 < value <= 1):
+        raise DigitizeError(f"{name} must lie in (0, 1] (a number: {what}), got {value!r}")
+    return float(value)
+
+
+def checked_whole(name: str, value, low: int, what: str) -> int:
+    """``value`` as an int >= ``low`` (a float holding a whole number is taken), else a DigitizeError."""
+    ok = real_number(value) and bool(np.isfinite(value)) and float(value).is_integer() and value >= low
+    if not ok:
+        raise DigitizeError(f"{name} must be a whole number of {what}, {low} or more, got {value!r}")
+    return int(value)
+
+
 def background_color(image, _checked: bool = False) -> np.ndarray:
     """The most common colour of an image: the paper (median of a subsample) [RGB 0-1].
 
@@ -111,8 +131,7 @@ def coverage(image, color, tolerance: float = 0.2, background=None) -> np.ndarra
 def ink_coverage(img: np.ndarray, color, tolerance: float, background=None) -> np.ndarray:
     """:func:`coverage` of an image already checked by ``rgb_image``."""
 
-    if not (0 < tolerance <= 1):
-        raise DigitizeError(f"tolerance must lie in (0, 1] (RGB distance / sqrt 3), got {tolerance!r}")
+    checked_share("tolerance", tolerance, "RGB distance / sqrt 3")
     c = parse_color(color).astype(np.float32)
     bg = (background_color(img, True) if background is None else parse_color(background)).astype(np.float32)
     d = c - bg
@@ -195,8 +214,7 @@ def grid_lines(image, calibration, color="black", *, tolerance: float = 0.2, min
     >>> len([r for r, t in g["horizontal"] if top - 2 <= r <= bottom + 2]), len(g["vertical"])  # 40-100 % by 10; -10-40 °C by 10
     (7, 6)
     """
-    if not (0 < min_fraction <= 1):
-        raise DigitizeError(f"min_fraction must lie in (0, 1], got {min_fraction!r}")
+    checked_share("min_fraction", min_fraction, "a share of the plot's extent")
     a = coverage(image, color, tolerance) if ink is None else ink
     H, W = a.shape
     max_thickness = max(8.0, 0.01 * min(H, W))
@@ -371,6 +389,8 @@ def separate_text(mask, max_size, line_width, grid=None):
     (kept, text, pieces) with pieces a dict of the label image and each piece's centre line."""
     m = np.asarray(mask, bool)
     H, W = m.shape
+    if max_size is not None and not (real_number(max_size) and 0 < max_size < np.inf):
+        raise DigitizeError(f"max_size (max_text) must be a positive number of pixels, or None for the default, got {max_size!r}")
     size = max(12.0, 0.025 * min(H, W)) if max_size is None else float(max_size)
     lab, n = ndimage.label(m, structure=np.ones((3, 3), bool))
     text = np.zeros_like(m)

@@ -1,6 +1,7 @@
-"""Bad input to the raster tracer is refused by name (issue 19, class 2 and 6): a seed that is not
+"""Bad input to the raster tracers is refused by name (issue 19, class 2 and 6): a seed that is not
 one pixel of two finite real numbers, a ``max_gap`` that is not a whole number of columns 0 or more,
-a calibration that is not a Calibration; for trace_curve, trace_curves, trace_all and line_width.
+a calibration that is not a Calibration, text where a share or a size belongs; for trace_curve,
+trace_curves, trace_all, line_width, trace_color and find_curves.
 Each refusal is a DigitizeError (a ValueError subclass from the digitizer's errors) whose message
 names the argument and the value, never a bare ValueError, OverflowError, IndexError or
 AttributeError from inside."""
@@ -15,6 +16,7 @@ import pytest
 from csfmini.digitize import Calibration, DigitizeError, TraceWarning, synthetic_figure, trace_curve, trace_curves
 from csfmini.digitize.calibration import CalibrationError
 from csfmini.digitize.chart import trace_all
+from csfmini.digitize.color import find_curves, trace_color
 from csfmini.digitize.raster import line_width
 
 
@@ -102,3 +104,63 @@ def test_a_calibration_that_is_not_one_is_refused_by_name(fig, calibration):
                       (lambda: trace_all(image, calibration), "trace_all")):
         with pytest.raises(CalibrationError, match=rf"^{who}: calibration must be a Calibration"):
             call()
+
+
+# -- tracing by colour, and the shares and sizes every tracer takes --------------------------------------
+@pytest.fixture(scope="module")
+def colour_fig():
+    f = synthetic_figure(size=(800, 600))
+    return f["image"], Calibration.from_points(f["corners"]["pixels"], f["corners"]["values"]), f["colors"][1]
+
+
+@pytest.mark.parametrize("kw, message", [
+    (dict(max_gap=-1), r"^max_gap must be a whole number of pixel columns, 0 or more, got -1"),
+    (dict(max_gap=np.nan), r"^max_gap must be a whole number of pixel columns, 0 or more, got nan"),
+    (dict(max_gap=True), r"^max_gap must be a whole number of pixel columns, 0 or more, got True"),
+    (dict(min_pixels=-5), r"^min_pixels must be a whole number of pixels, 1 or more, got -5"),
+    (dict(min_pixels="a"), r"^min_pixels must be a whole number of pixels, 1 or more, got 'a'"),
+    (dict(tolerance="0.2"), r"^tolerance must lie in \(0, 1\] \(a number: RGB distance / sqrt 3\), got '0.2'"),
+    (dict(component=0.5), r"^component must lie in 0..0 \(a whole number; "),
+    (dict(component="a"), r"^component must lie in 0..0 \(a whole number; "),
+    (dict(box=(np.nan, 0, 10, 10)), r"^box must be four finite pixel coordinates \(x0, y0, x1, y1\) \[px\], got \(nan, 0, 10, 10\)"),
+    (dict(box=(1, 2)), r"^box must be four finite pixel coordinates"),
+], ids=lambda v: repr(v) if isinstance(v, dict) else "")
+def test_trace_color_refuses_bad_settings_by_name(colour_fig, kw, message):
+    """trace_color used to take max_gap = -1 and min_pixels = -5, and raised TypeError or a bare
+    ValueError for text, a fractional component or a NaN box (issue 19)."""
+    image, cal, colour = colour_fig
+    with pytest.raises(DigitizeError, match=message) as info:
+        trace_color(image, colour, cal, **kw)
+    exactly_digitize_error(info)
+
+
+def test_trace_color_refuses_a_calibration_that_is_not_one(colour_fig):
+    image, _, colour = colour_fig
+    with pytest.raises(CalibrationError, match=r"^trace_color: calibration must be a Calibration"):
+        trace_color(image, colour, None)
+
+
+def test_find_curves_refuses_a_negative_max_gap(colour_fig):
+    image, _, colour = colour_fig
+    with pytest.raises(DigitizeError, match=r"^max_gap must be a whole number of pixel columns, 0 or more, got -1"):
+        find_curves(image, colour, max_gap=-1)
+
+
+@pytest.mark.parametrize("kw, message", [
+    (dict(tolerance="x"), r"^tolerance must lie in \(0, 1\] \(a number: RGB distance / sqrt 3\), got 'x'"),
+    (dict(min_fraction="0.4"), r"^min_fraction must lie in \(0, 1\] \(a number: a share of the plot's extent\), got '0.4'"),
+    (dict(max_text="big"), r"^max_size \(max_text\) must be a positive number of pixels, or None for the default, got 'big'"),
+    (dict(max_text=-3), r"^max_size \(max_text\) must be a positive number of pixels"),
+], ids=lambda v: repr(v) if isinstance(v, dict) else "")
+def test_trace_curve_refuses_shares_and_sizes_that_are_not_numbers(fig, kw, message):
+    """Text where a number belongs used to raise TypeError ('<' between str and int)."""
+    image, cal, seed = fig
+    with pytest.raises(DigitizeError, match=message) as info:
+        trace_curve(image, cal, seed, **kw)
+    exactly_digitize_error(info)
+
+
+def test_trace_all_refuses_a_min_length_that_is_not_a_number(fig):
+    image, cal, _ = fig
+    with pytest.raises(DigitizeError, match=r"^min_length must lie in \(0, 1\] \(a number: a share of the plot width\), got '0.2'"):
+        trace_all(image, cal, min_length="0.2")
