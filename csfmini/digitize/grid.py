@@ -58,6 +58,26 @@ def rgb_image(image) -> np.ndarray:
     return img
 
 
+def real_number(value) -> bool:
+    """A real number (int or float, numpy's too), not a bool, a string or a complex number."""
+    return isinstance(value, (int, float, np.integer, np.floating)) and not isinstance(value, (bool, np.bool_))
+
+
+def checked_share(name: str, value, what: str) -> float:
+    """``value`` as a float in (0, 1], else a DigitizeError naming ``name``, the value and the range."""
+    if not (real_number(value) and 0 < value <= 1):
+        raise DigitizeError(f"{name} must lie in (0, 1] (a number: {what}), got {value!r}")
+    return float(value)
+
+
+def checked_whole(name: str, value, low: int, what: str) -> int:
+    """``value`` as an int >= ``low`` (a float holding a whole number is taken), else a DigitizeError."""
+    ok = real_number(value) and bool(np.isfinite(value)) and float(value).is_integer() and value >= low
+    if not ok:
+        raise DigitizeError(f"{name} must be a whole number of {what}, {low} or more, got {value!r}")
+    return int(value)
+
+
 def background_color(image, _checked: bool = False) -> np.ndarray:
     """The most common colour of an image: the paper (median of a subsample) [RGB 0-1].
 
@@ -111,21 +131,29 @@ def coverage(image, color, tolerance: float = 0.2, background=None) -> np.ndarra
 def ink_coverage(img: np.ndarray, color, tolerance: float, background=None) -> np.ndarray:
     """:func:`coverage` of an image already checked by ``rgb_image``."""
 
-    if not (0 < tolerance <= 1):
-        raise DigitizeError(f"tolerance must lie in (0, 1] (RGB distance / sqrt 3), got {tolerance!r}")
+    checked_share("tolerance", tolerance, "RGB distance / sqrt 3")
     c = parse_color(color).astype(np.float32)
     bg = (background_color(img, True) if background is None else parse_color(background)).astype(np.float32)
     d = c - bg
     dd = float(d @ d)
     if dd < 0.01:
         raise ColorNotFoundError(f"color {tuple(np.round(c, 3).tolist())} is the background's colour; pick the curve's colour")
-    rel = img - bg
-    raw = (rel @ (d / np.float32(dd))).astype(np.float32)
-    # squared distance from the blend line (Pythagoras), against tolerance in RGB / sqrt 3
-    off2 = np.einsum("ijk,ijk->ij", rel, rel) - raw * raw * np.float32(dd)
-    a = np.clip(raw, 0.0, 1.0)
-    a[(off2 > np.float32(3.0 * tolerance ** 2)) | (a < 0.08)] = 0.0  # other colours; paper noise and JPEG ringing
-    return a
+    # one product with an orthonormal basis (the blend direction first, two directions across it):
+    # the blend share, and the squared distance off the blend line (Pythagoras)
+    n = (d / np.sqrt(dd)).astype(np.float64)
+    q = np.linalg.qr(np.column_stack([n, np.eye(3)[:, np.argsort(np.abs(n))[:2]]]))[0]
+    q[:, 0] = n
+    basis = (q / np.array([np.sqrt(dd), 1.0, 1.0])).astype(np.float32)
+    p = basis.T @ img.reshape(-1, 3).T  # (3, pixels): each coordinate contiguous
+    o = bg @ basis
+    raw, off2, q2 = p[0] - o[0], p[1] - o[1], p[2] - o[2]
+    off2 *= off2
+    q2 *= q2
+    off2 += q2
+    a = np.clip(raw, np.float32(0.0), np.float32(1.0), out=raw)
+    # other colours (against tolerance in RGB / sqrt 3); paper noise and JPEG ringing
+    a = np.where((off2 > np.float32(3.0 * tolerance ** 2)) | (a < 0.08), np.float32(0.0), a)
+    return a.reshape(img.shape[:2])
 
 
 def _axis_directions(calibration, shape) -> tuple[np.ndarray, np.ndarray]:
@@ -186,8 +214,7 @@ def grid_lines(image, calibration, color="black", *, tolerance: float = 0.2, min
     >>> len([r for r, t in g["horizontal"] if top - 2 <= r <= bottom + 2]), len(g["vertical"])  # 40-100 % by 10; -10-40 °C by 10
     (7, 6)
     """
-    if not (0 < min_fraction <= 1):
-        raise DigitizeError(f"min_fraction must lie in (0, 1], got {min_fraction!r}")
+    checked_share("min_fraction", min_fraction, "a share of the plot's extent")
     a = coverage(image, color, tolerance) if ink is None else ink
     H, W = a.shape
     max_thickness = max(8.0, 0.01 * min(H, W))
@@ -362,6 +389,8 @@ def separate_text(mask, max_size, line_width, grid=None):
     (kept, text, pieces) with pieces a dict of the label image and each piece's centre line."""
     m = np.asarray(mask, bool)
     H, W = m.shape
+    if max_size is not None and not (real_number(max_size) and 0 < max_size < np.inf):
+        raise DigitizeError(f"max_size (max_text) must be a positive number of pixels, or None for the default, got {max_size!r}")
     size = max(12.0, 0.025 * min(H, W)) if max_size is None else float(max_size)
     lab, n = ndimage.label(m, structure=np.ones((3, 3), bool))
     text = np.zeros_like(m)
@@ -379,6 +408,7 @@ def separate_text(mask, max_size, line_width, grid=None):
         if line_width:
             yy, xx = np.nonzero(piece)
             area = float(len(yy))
+            h, w = sl[0].stop - sl[0].start, sl[1].stop - sl[1].start
             if area > 2:
                 cov = np.cov(np.vstack([xx, yy]).astype(float))
                 lam, vec = np.linalg.eigh(cov)
@@ -389,16 +419,20 @@ def separate_text(mask, max_size, line_width, grid=None):
                 if length >= 1.5 * line_width and 0.6 * line_width <= thick <= 1.6 * line_width and solid:
                     dashes.append((i, sl, piece, cx, cy, vec[:, -1], length))
                     continue  # a dash (unless it turns out to be a glyph, below)
-                h, w = sl[0].stop - sl[0].start, sl[1].stop - sl[1].start
+                # round: by its moments, or (a dot of a few pixels, whose moments the pixel grid
+                # distorts: 3 x 2 px) by its box, square to a pixel
                 if (0.6 * line_width <= min(h, w) and max(h, w) <= 1.8 * line_width + 1
-                        and area >= 0.45 * line_width ** 2 and lam[0] >= 0.5 * lam[-1] and area >= 0.52 * h * w):
+                        and area >= 0.45 * line_width ** 2 and (lam[0] >= 0.5 * lam[-1] or abs(h - w) <= 1)
+                        and area >= 0.52 * h * w):
                     dots.append((i, sl, piece, cx, cy))  # round and filled: a dot of a dotted curve, or a full stop
                     continue
-                if grid is not None and max(h, w) <= 1.8 * line_width + 1 and area >= 0.15 * line_width ** 2:
-                    g = grid[max(0, sl[0].start - 2):sl[0].stop + 2, max(0, sl[1].start - 2):sl[1].stop + 2]
-                    if g.any():
-                        dots.append((i, sl, piece, cx, cy))  # what a grid line left of a dot
-                        continue
+            if grid is not None and area >= 2 and max(h, w) <= 1.8 * line_width + 1:
+                # what a grid line left of a dot: a few pixels beside it (one column of a dot cut in
+                # three by a line as wide as the dot)
+                g = grid[max(0, sl[0].start - 2):sl[0].stop + 2, max(0, sl[1].start - 2):sl[1].stop + 2]
+                if g.any():
+                    dots.append((i, sl, piece, sl[1].start + xx.mean(), sl[0].start + yy.mean()))
+                    continue
         text[sl] |= piece
     # a dash of a patterned curve is continued beyond an end by the curve (a large piece), another
     # dash along the same direction, or a dot; a dash whose neighbours beyond its ends are all
@@ -470,7 +504,7 @@ def seed_color(image: np.ndarray, seed) -> np.ndarray:
     block = img[r0:r + 4, c0:c + 4]
     patch = block.reshape(-1, 3)
     if patch.size == 0:
-        raise DigitizeError(f"seed (column, row) = ({seed[0]}, {seed[1]}) must lie inside the image {img.shape[1]} x {img.shape[0]} px")
+        raise DigitizeError(f"seed (column, row) = ({float(seed[0]):g}, {float(seed[1]):g}) must lie inside the image {img.shape[1]} x {img.shape[0]} px")
     d = np.linalg.norm(patch - background_color(img, True), axis=1)
     if d.max() < 0.15:
         raise DigitizeError(f"seed ({float(seed[0]):.0f}, {float(seed[1]):.0f}) lies on the paper: no ink within 3 px; "
@@ -491,7 +525,8 @@ def descreen_sigma(img: np.ndarray, seed) -> float:
     Ink pixels of one colour lie on the line from the paper to that colour (anti-aliasing only
     moves them along it); a CMYK halftone's pixels are each one ink or an overlap, far off any one
     such line (median distance off it 0.06 or more), and neighbouring ink pixels differ (median
-    0.2 or more; two solid colours in the patch differ only where they meet). The smallest blur that brings it below 0.04 is used.
+    0.12 or more: 0.18 where the dots are large, a coarse screen; two solid colours in the patch
+    differ only where they meet, a median near 0). The smallest blur that brings it below 0.04 is used.
     """
     from scipy import ndimage as ndi
 
@@ -513,7 +548,7 @@ def descreen_sigma(img: np.ndarray, seed) -> float:
         off = core[ink] - np.outer(core[ink] @ u, u)
         return float(np.median(np.linalg.norm(off, axis=1)))
 
-    if spread(block) < 0.06 or _pixel_contrast(block[max(0, r - r0 - 7):r - r0 + 8, max(0, c - c0 - 7):c - c0 + 8], bg) < 0.2:
+    if spread(block) < 0.06 or _pixel_contrast(block[max(0, r - r0 - 7):r - r0 + 8, max(0, c - c0 - 7):c - c0 + 8], bg) < 0.12:
         return 0.0
     for sigma in (1.0, 1.5, 2.0, 3.0):
         if spread(ndi.gaussian_filter(block, (sigma, sigma, 0))) < 0.04:
@@ -536,8 +571,14 @@ def descreened(image, seed):
     img = rgb_image(image)
     sigma = descreen_sigma(img, seed)
     if sigma:
-        img = ndimage.gaussian_filter(img, (sigma, sigma, 0)).astype(np.float32)
+        img = descreen(img, sigma)
     return img, sigma
+
+
+def descreen(img: np.ndarray, sigma: float) -> np.ndarray:
+    """A halftone print blurred into even colour: a Gaussian of ``sigma`` [px] (to 3 sigma: the
+    rest of its weight, 0.3 %, moves no curve's centre)."""
+    return ndimage.gaussian_filter(img, (sigma, sigma, 0), truncate=3.0).astype(np.float32, copy=False)
 
 
 

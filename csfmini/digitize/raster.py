@@ -46,13 +46,16 @@ True
 
 from __future__ import annotations
 
+import bisect
+import operator
 import warnings
 from dataclasses import dataclass
 
 import numpy as np
 
 from .._validate import as_array
-from .calibration import AmbiguousCurveError, DigitizeError, parse_color
+from ..errors import InvalidInputError
+from .calibration import AmbiguousCurveError, Calibration, CalibrationError, DigitizeError, parse_color
 from .grid import TraceView, descreen_sigma, descreened, grid_lines, ink_coverage, rgb_image, seed_color, separate_text
 
 __all__ = ["TraceWarning", "TraceStop", "TraceGap", "TracedCurve", "STOP_REASONS", "line_width", "trace_curve", "trace_curves"]
@@ -60,6 +63,43 @@ __all__ = ["TraceWarning", "TraceStop", "TraceGap", "TracedCurve", "STOP_REASONS
 
 class TraceWarning(UserWarning):
     """A trace that stopped before the curve's end because it could not decide where the curve goes."""
+
+
+# -- input checks ----------------------------------------------------------------------------------
+def checked_seed(seed, name: str = "seed") -> np.ndarray:
+    """A seed as a float pixel (column, row): exactly two finite real numbers, else a
+    :class:`~csfmini.digitize.calibration.DigitizeError` naming ``name``, the value and what is valid."""
+    try:
+        arr = as_array(name, seed, "1")
+    except InvalidInputError:
+        arr = None
+    if arr is None or arr.size != 2 or not np.isfinite(arr).all():
+        raise DigitizeError(f"{name} must be one pixel (column, row): two finite real numbers [px], got {seed!r}")
+    return arr.ravel()
+
+
+def checked_max_gap(max_gap):
+    """``max_gap`` as an int (or None, the default): a whole number of columns, 0 or more."""
+    if max_gap is None:
+        return None
+    if isinstance(max_gap, (bool, np.bool_)):
+        ok = False
+    elif isinstance(max_gap, (int, np.integer)):
+        ok = max_gap >= 0
+    else:
+        ok = isinstance(max_gap, (float, np.floating)) and bool(np.isfinite(max_gap)) and max_gap >= 0 and float(max_gap).is_integer()
+    if not ok:
+        raise DigitizeError(f"max_gap must be a whole number of pixel columns, 0 or more (or None for the default), "
+                            f"got {max_gap!r}")
+    return int(max_gap)
+
+
+def checked_calibration(calibration, who: str):
+    """Refuse, by name, a calibration that is not a :class:`~csfmini.digitize.calibration.Calibration`."""
+    if not isinstance(calibration, Calibration):
+        raise CalibrationError(f"{who}: calibration must be a Calibration (Calibration.from_points(pixels, values)), "
+                               f"got {type(calibration).__name__} {calibration!r:.60}")
+    return calibration
 
 
 # -- the tracer -------------------------------------------------------------------------------------
@@ -74,6 +114,21 @@ def ink_runs(col: np.ndarray) -> list[tuple[int, int]]:
     k = 0 if col[0] else 1  # the first run of True values
     starts, ends = bounds[k:-1:2], bounds[k + 1::2] - 1
     return list(zip(starts.tolist(), ends.tolist()))
+
+
+def byte_runs(b: bytes) -> list[tuple[int, int]]:
+    """:func:`ink_runs` of a short bool column given as bytes (``column.tobytes()``): found by
+    ``bytes.find``, faster than numpy calls on a few dozen values."""
+    runs, n = [], len(b)
+    i = b.find(1)
+    while i >= 0:
+        j = b.find(0, i)
+        if j < 0:
+            runs.append((i, n - 1))
+            break
+        runs.append((i, j - 1))
+        i = b.find(1, j)
+    return runs
 
 
 class TraceScene:
@@ -100,6 +155,10 @@ class TraceScene:
         self.hb = self.grid.get("_horizontal_bounds", [])
         self.vb = self.grid.get("_vertical_bounds", [])
         self.nh, self.nv = self.grid["normal_h"], self.grid["normal_v"]
+        self._nvx, self._nvy = float(self.nv[0]), float(self.nv[1])
+        order = sorted(self.vb)
+        self._vb_lo = [float(lo) for lo, _ in order]
+        self._vb_reach = np.maximum.accumulate([float(hi) for _, hi in order]).tolist() if order else []
         cols = np.arange(self.W, dtype=float)
         if self.hb:
             lo = np.array([b[0] for b in self.hb])[:, None] + 1.0
@@ -134,6 +193,16 @@ class TraceScene:
         s = slope if self.piece_dot[k] or not np.isfinite(self.piece_slope[k]) else self.piece_slope[k]
         return float(self.piece_cy[k] + s * (c - self.piece_cx[k]))
 
+    def on_dot(self, c: float, r: float) -> bool:
+        """Pixel (c, r) belongs to a dot of a dotted or dash-dot curve (kept by the text removal)."""
+        if self.text is None:
+            return False
+        ci, ri = int(round(c)), int(round(r))
+        if not (0 <= ci < self.W and 0 <= ri < self.H):
+            return False
+        k = self.piece_index[self.piece_label[ri, ci]]
+        return bool(k >= 0 and self.piece_dot[k])
+
     def h_bands(self, c: float) -> list[tuple[float, float]]:
         """Row intervals of the horizontal grid lines in column c."""
         return list(zip(self.band_top[:, c].tolist(), self.band_bot[:, c].tolist()))
@@ -143,17 +212,22 @@ class TraceScene:
         if self._frame is None:  # the frame in black, whatever the curve's colour (found once, when first asked)
             vb = self.vb
             if self.calibration is not None and not self.dark:
-                # the frame is the darkest long line: darkness against the paper, whatever its hue
-                # (a halftone print's black is a grey once descreened)
+                # the frame is the outermost long line dark against the paper, whatever its hue (a
+                # halftone print's thin black frame is a light grey once descreened, 20 to 30 % below
+                # the paper; grey grid lines counted too only repeat the frame's outermost lines)
                 lum = self.image @ np.array([0.299, 0.587, 0.114], np.float32)
                 paper = float(np.median(lum[::7, ::7]))
-                dark = np.clip((paper - lum) / max(paper, 1e-3), 0.0, 1.0) / 0.6
-                dark[dark < 0.5] = 0.0  # darker than 30 % below the paper
+                dark = np.float32(paper) - lum
+                dark *= np.float32(1.0 / (0.4 * max(paper, 1e-3)))
+                np.clip(dark, np.float32(0.0), np.float32(1.0 / 0.4), out=dark)
+                dark = np.where(dark < 0.5, np.float32(0.0), dark)  # darker than 20 % below the paper
                 g = grid_lines(self.image, self.calibration, "black", min_fraction=self.min_fraction, ink=dark)
-                vb = g.get("_vertical_bounds", [])
+                # (where the dark lines are too broken to be found, a dotted chain of halftone dots,
+                # the lines of the curve's own colour stand in)
+                vb = g.get("_vertical_bounds", []) if len(g.get("_vertical_bounds", [])) >= 2 else vb
             hb = self.hb
             if self.calibration is not None and not self.dark:
-                hb = g.get("_horizontal_bounds", [])
+                hb = g.get("_horizontal_bounds", []) if len(g.get("_horizontal_bounds", [])) >= 2 else hb
             self._frame = (min(lo for lo, _ in vb), max(hi for _, hi in vb)) if len(vb) >= 2 else (-np.inf, np.inf)
             self._hframe = (min(lo for lo, _ in hb), max(hi for _, hi in hb)) if len(hb) >= 2 else (-np.inf, np.inf)
         nx, ny = self.nv
@@ -169,9 +243,11 @@ class TraceScene:
         return bool(np.isfinite(self._frame[0]))
 
     def in_v_band(self, c: float, r: float, margin: float) -> bool:
-        nx, ny = self.nv
-        s = c * nx + r * ny
-        return any(lo - margin <= s <= hi + margin for lo, hi in self.vb)
+        """Inside a vertical grid line's band (widened by ``margin`` [px]) at pixel (c, r)."""
+        s = c * self._nvx + r * self._nvy
+        # the bands beginning before s + margin: the one reaching farthest among them
+        k = bisect.bisect_right(self._vb_lo, s + margin)
+        return k > 0 and self._vb_reach[k - 1] + margin >= s
 
 
 def _measure(scene: TraceScene, c: int, pred: float, width_v: float | None, allow: float, side: int = 0,
@@ -186,10 +262,10 @@ def _measure(scene: TraceScene, c: int, pred: float, width_v: float | None, allo
     lo, hi = max(0, int(pred) - half), min(H, int(pred) + half + 1)
     if hi - lo < 3:
         return None, "empty"
-    col_a = scene.a[lo:hi, c]
-    runs = ink_runs(scene.cand[lo:hi, c])
+    runs = byte_runs(scene.cand[lo:hi, c].tobytes())
     if not runs:
         return None, "empty"
+    col_a = scene.a[lo:hi, c].tolist()  # (a few dozen values: Python sums beat numpy calls)
     bands = [(b0 - lo, b1 - lo) for b0, b1 in scene.h_bands(c) if b1 >= lo - 2 and b0 <= hi + 2]
     best, near, edge, hidden = None, False, None, False
     dists = scene.candidates = []  # the distances of every run that could be the curve here
@@ -199,19 +275,18 @@ def _measure(scene: TraceScene, c: int, pred: float, width_v: float | None, allo
         # the rows of this run and its fringe, up to halfway to the neighbouring runs
         top = max(0, s - 3, (runs[k - 1][1] + s) // 2 + 1 if k > 0 else 0)
         bot = min(hi - lo - 1, e + 3, (runs[k + 1][0] + e) // 2 if k + 1 < len(runs) else hi - lo - 1)
-        w = col_a[top:bot + 1].astype(float)
-        rr = np.arange(top, bot + 1, dtype=float)
-        ink = float(w.sum())
+        w = col_a[top:bot + 1]
+        ink = sum(w)
         if ink <= 0:
             continue
-        centre = float((w * rr).sum() / ink)
+        centre = top + sum(map(operator.mul, range(len(w)), w)) / ink
         touching = [(b0, b1) for b0, b1 in bands if b1 >= s - 1.5 and b0 <= e + 1.5]
         if touching:
             if width_v is None:
                 continue
             # edges of the dark run by the ink integral (exact for box-filtered or blurred edges)
-            top_edge = (s + 1) + 0.5 - float(col_a[top:s + 2].sum()) if e >= s + 1 else None
-            bot_edge = (e - 1) - 0.5 + float(col_a[e - 1:bot + 1].sum()) if e >= s + 1 else None
+            top_edge = (s + 1) + 0.5 - sum(col_a[top:s + 2]) if e >= s + 1 else None
+            bot_edge = (e - 1) - 0.5 + sum(col_a[e - 1:bot + 1]) if e >= s + 1 else None
             g_top = min(b0 for b0, _ in touching)
             g_bot = max(b1 for _, b1 in touching)
             cands = []
@@ -245,13 +320,17 @@ def _measure(scene: TraceScene, c: int, pred: float, width_v: float | None, allo
                 if ink > width_v:
                     # a label or another curve touching one side: the curve's own edge on the other side
                     # gives its centre (edge -/+ half the width), if that agrees with the prediction
-                    top_edge = (s + 1) + 0.5 - float(col_a[top:s + 2].sum())
-                    bot_edge = (e - 1) - 0.5 + float(col_a[e - 1:bot + 1].sum())
+                    top_edge = (s + 1) + 0.5 - sum(col_a[top:s + 2])
+                    bot_edge = (e - 1) - 0.5 + sum(col_a[e - 1:bot + 1])
+                    tol = min(allow, max(1.5, 0.4 * width_v))
+                    both = {sd: abs(cand + lo - pred) for sd, cand in ((-1, top_edge + width_v / 2), (1, bot_edge - width_v / 2))}
                     for sd, cand in ((-1, top_edge + width_v / 2), (1, bot_edge - width_v / 2)):
-                        d = abs(cand + lo - pred)
-                        if side and sd != side:
-                            continue  # past a touch, the curve keeps to the side it came along
-                        if d <= min(allow, max(1.5, 0.4 * width_v)) and (edge is None or d < edge[0]):
+                        d = both[sd]
+                        # past a touch, the curve keeps to the side it came along; unless the other
+                        # side is clearly nearer the prediction: past a crossing the sides swap
+                        if side and sd != side and not (d <= tol and d < both[side] - max(1.0, 0.15 * width_v)):
+                            continue
+                        if d <= tol and (edge is None or d < edge[0]):
                             edge = (d, cand + lo, width_v, sd)
             continue
         d = abs(centre + lo - pred)
@@ -268,10 +347,12 @@ def _measure(scene: TraceScene, c: int, pred: float, width_v: float | None, allo
     return (best[1], best[2]), "ok"
 
 
-def _seed_point(scene: TraceScene, seed, radius: int = 12, reach: int = 80):
+def _seed_point(scene: TraceScene, seed, radius: int = 12, reach: int | None = None):
     """The clean run nearest the seed: (column, centre, ink). Where the seed sits on a grid line,
-    the nearest column (within ``reach``) where the curve is clear of it."""
+    the nearest column (within ``reach``, default 7 % of the image width and at least 80 px) where
+    the curve is clear of it."""
     c0, r0 = float(seed[0]), float(seed[1])
+    reach = max(80, int(0.07 * scene.W)) if reach is None else reach
     if not (0 <= c0 < scene.W and 0 <= r0 < scene.H):
         raise DigitizeError(f"seed (column, row) = ({c0:g}, {r0:g}) must lie inside the image {scene.W} x {scene.H} px")
     for dc in sorted(range(-reach, reach + 1), key=abs):
@@ -330,13 +411,19 @@ def _line_fit(points) -> tuple[float, float]:
     return slope, (sy - slope * sx) / n
 
 
-def _path_fit(pts: list, direction: int):
-    """The curve's path ahead of its last points: a quadratic over the last 120 points where they span
-    60 columns or more (the curvature carries the prediction across a long gap), else a straight
-    line through the last 12. Returns f(column) -> (row, slope)."""
+def fit_window(width: int) -> int:
+    """How many of a curve's last points predict its path across a long gap: a tenth of the image
+    width [px] (the same stretch of the chart at any resolution), at least 60."""
+    return max(60, int(0.1 * width))
+
+
+def _path_fit(pts: list, direction: int, window: int = 200):
+    """The curve's path ahead of its last points: a quadratic over the last ``window`` points where
+    they span 60 columns or more (the curvature carries the prediction across a long gap), else a
+    straight line through the last 12. Returns f(column) -> (row, slope)."""
     slope, icpt = _line_fit(pts[-12:])
     c_last = pts[-1][0]
-    arr = np.array(pts[-200:], float)
+    arr = np.array(pts[-window:], float)
     q = 0.0
     if len(arr) >= 30 and np.ptp(arr[:, 0]) >= 60:
         x = arr[:, 0] - c_last
@@ -374,7 +461,7 @@ def _walk(scene: TraceScene, start: list, direction: int, width_v: float, max_ga
             break
         if searching or (gap and gap > 2 * width_v + 4):
             if fit is None:
-                fit = _path_fit(pts, direction)
+                fit = _path_fit(pts, direction, fit_window(scene.W))
             pred, slope = fit(c)
         else:
             fit = None
@@ -387,7 +474,7 @@ def _walk(scene: TraceScene, start: list, direction: int, width_v: float, max_ga
                 pred = pts[-1][1] + slope0 * (c - pts[-1][0])
         wv = width_v * np.sqrt(1 + slope ** 2)
         if searching:  # a cone around the predicted path
-            allow = max(2.0, 0.5 * wv) + 0.05 * gap
+            allow = max(2.0, 0.5 * wv) + 0.08 * gap
         else:
             allow = max(2.0, 0.5 * wv) + 0.03 * gap + 0.0005 * gap ** 2
         if not (0 <= pred < scene.H) or (gap and not scene.inside_frame(c, pred)):
@@ -490,6 +577,9 @@ def line_width(image, seed, color=None, *, tolerance: float = 0.2, calibration=N
     >>> line_width(img, (40, 31))
     3.0
     """
+    seed = checked_seed(seed)
+    if calibration is not None:
+        checked_calibration(calibration, "line_width")
     scene = _scene_for(image, calibration, seed, color, tolerance, 0.4, None)
     c, r, ink = _seed_point(scene, seed)
     inks, centres = [ink], [(c, r)]
@@ -540,10 +630,11 @@ def trace_path(scene: TraceScene, calibration, seed, max_gap: int | None):
     left, stop_l, gaps_l = _walk(scene, near[::-1] if not right else (near + right[:12])[::-1], -1, width, gap, slope0)
     # a search across a long gap predicts the path from the curve's curvature: where one side had
     # too few points of its own for that, it searches again with the other side's points before it
-    if stop_r[0] == "gap too long" and len(right) < 200 and left:
+    window = fit_window(scene.W)
+    if stop_r[0] in ("gap too long", "ambiguous") and len(right) < window and left:
         more, stop_r, g = _walk(scene, left[::-1] + near + right, +1, width, gap, slope0)
         right, gaps_r = right + more, gaps_r + g
-    if stop_l[0] == "gap too long" and len(left) < 200 and right:
+    if stop_l[0] in ("gap too long", "ambiguous") and len(left) < window and right:
         more, stop_l, g = _walk(scene, (left[::-1] + near + right)[::-1], -1, width, gap, slope0)
         left, gaps_l = left + more, gaps_l + g
     pts = sorted(left[::-1] + near + right)
@@ -557,13 +648,17 @@ def trace_path(scene: TraceScene, calibration, seed, max_gap: int | None):
         def kept(s):
             before = s[0] == 0 or short_gaps[s[0] - 1]
             after = s[-1] == len(arr) - 1 or short_gaps[s[-1]]
-            return len(s) >= max(3, width) or (before and after and len(s) >= 2)
+            # (what a vertical grid line leaves of a dot may be one column: kept as a dot)
+            return len(s) >= max(3, width) or (before and after and (len(s) >= 2 or all(scene.on_dot(*arr[i, :2]) for i in s)))
         keep = np.concatenate([s for s in seg if kept(s)] or [np.arange(len(arr))])
         arr = arr[np.sort(keep)]
     # the line caps at both ends: trim half a line width plus a column
+    # (an end on a dot is not a cap: a dot's rows are its centre line's)
     trim = int(np.ceil(width / 2)) + 1
     if len(arr) > 2 * trim + 2:
-        inside = (arr[:, 0] >= arr[0, 0] + trim) & (arr[:, 0] <= arr[-1, 0] - trim)
+        t0 = 0 if scene.on_dot(*arr[0, :2]) else trim
+        t1 = 0 if scene.on_dot(*arr[-1, :2]) else trim
+        inside = (arr[:, 0] >= arr[0, 0] + t0) & (arr[:, 0] <= arr[-1, 0] - t1)
         arr = arr[inside]
     pixels = arr[:, :2]
     stops, gap_list = [], []
@@ -746,7 +841,8 @@ def trace_curve(image, calibration, seed, *, color=None, tolerance: float = 0.2,
     tolerance : float
         Largest distance of a pixel from the curve-on-paper blend, 0 to 1 (see :func:`~csfmini.digitize.grid.coverage`).
     max_gap : int, optional
-        Most columns [px] crossed without a measurement (default 5 % of the width, >= 40).
+        Most columns [px] crossed without a measurement: a whole number, 0 or more (default 5 % of
+        the width, at least 40).
     min_fraction : float
         As in :func:`~csfmini.digitize.grid.grid_lines`.
     max_text : float, optional
@@ -777,7 +873,9 @@ def trace_curve(image, calibration, seed, *, color=None, tolerance: float = 0.2,
     >>> bool(pts[0, 0] < -9 and pts[-1, 0] > 39)  # the whole x range, through the grid
     True
     """
-    seed = as_array("seed", seed, "1").ravel()[:2]
+    seed = checked_seed(seed)
+    checked_calibration(calibration, "trace_curve")
+    max_gap = checked_max_gap(max_gap)
     view = TraceView(image, calibration)
     scene = _scene_for(view.image, view.calibration, view.inward(seed), color, tolerance, min_fraction, max_text)
     tr = view.outward_trace(trace_path(scene, view.calibration, view.inward(seed), max_gap))
@@ -815,7 +913,11 @@ def trace_curves(image, calibration, seeds, *, color=None, tolerance: float = 0.
     >>> [len(c) > 300 for c in trace_curves(fig["image"], cal, seeds)]
     [True, True, True, True]
     """
-    seeds = [as_array("seeds", s, "1").ravel()[:2] for s in seeds]
+    checked_calibration(calibration, "trace_curves")
+    max_gap = checked_max_gap(max_gap)
+    if isinstance(seeds, (str, bytes)) or not hasattr(seeds, "__len__"):
+        raise DigitizeError(f"seeds must be a sequence of pixels (column, row), got {seeds!r:.60}")
+    seeds = [checked_seed(s, f"seeds[{i}]") for i, s in enumerate(seeds)]
     if not seeds:
         raise DigitizeError("seeds must hold at least one pixel (column, row)")
     scenes: dict = {}

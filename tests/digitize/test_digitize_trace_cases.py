@@ -14,10 +14,8 @@ reaches the frame at both ends (pytest turns the TraceWarning of a stop short of
 
 from __future__ import annotations
 
-import io
 import pickle
 import re
-import warnings
 
 import numpy as np
 import pytest
@@ -32,10 +30,7 @@ from csfmini.errors import InvalidInputError
 
 VARIANTS = {"2000x1500 at 200 dpi, 1.6 pt": dict(), "1600x1200 at 150 dpi, 2.2 pt": dict(size=(1600, 1200), dpi=150, linewidth=2.2)}
 CASES = ("legend_box", "tangent", "on_grid", "dotted", "dashdot", "halftone", "photo", "loglog_minor")
-KNOWN = {  # what the tracer does not yet meet, said here rather than hidden
-    ("dotted", "1600x1200 at 150 dpi, 2.2 pt"): "coverage 96.4 % of 99.2 % visible: the dots that touch a vertical "
-                                                "grid line are lost with it (a hole of about 0.6 % of the x span at each)",
-}
+KNOWN: dict = {}  # what the tracer does not yet meet, said here rather than hidden (none now)
 
 
 def calibration(fig) -> Calibration:
@@ -93,6 +88,38 @@ def test_every_hard_case_meets_the_targets_and_reaches_the_frame(case):
         assert (np.diff(pts[:, 0]) > 0).all()
 
 
+OTHER_VARIANTS = {"1200x900 at 120 dpi, 1.6 pt": dict(size=(1200, 900), dpi=120, linewidth=1.6),
+                  "1600x1200 at 150 dpi, 1.2 pt": dict(size=(1600, 1200), dpi=150, linewidth=1.2),
+                  "1800x1350 at 180 dpi, 2.8 pt": dict(size=(1800, 1350), dpi=180, linewidth=2.8),
+                  "2400x1800 at 240 dpi, 2.0 pt": dict(size=(2400, 1800), dpi=240, linewidth=2.0)}
+KNOWN_OTHER: dict = {}  # what the tracer does not yet meet at these resolutions, said here rather than hidden (none now)
+
+
+@pytest.mark.parametrize("variant", list(OTHER_VARIANTS))
+@pytest.mark.parametrize("name", ["legend_box", "tangent", "on_grid", "dotted", "dashdot", "halftone", "photo", "loglog_minor", "colors"])
+def test_other_resolutions_and_line_widths_meet_the_targets(name, variant):
+    """Not tuned to the two variants above: each case at four more resolutions and line widths
+    (lines of 2.5 to 9.3 px). Among what this found: dots under 3 px (a few pixels, 3 x 2, whose
+    moments the pixel grid distorts) were lost as text, and across a legend box at 120 dpi the
+    path was predicted from too long a stretch of the curve (a fixed 200 points, not a share of
+    the chart) and missed the curve beyond it; a halftone's thin frame at 120 and 180 dpi was
+    too light or too broken once descreened to be found (the ends stopped short of it), and an
+    orange curve on a coarse screen (large dots: neighbouring pixels often in one dot) was not
+    seen as a halftone at all; a click on a 1.2 pt curve where it lies along a grid line (0.4 px
+    of it each side of the line) was refused, the clear stretch of the curve being farther than
+    80 px at 150 dpi (now 7 % of the width); and past a crossing of two 7 px lines the trace kept
+    to the edge it had followed at the crossing, though the sides swap there (0.8 % of span)."""
+    if (name, variant) in KNOWN_OTHER:
+        pytest.xfail(KNOWN_OTHER[(name, variant)])
+    fig = hard_case_figure(name, **OTHER_VARIANTS[variant])
+    cal = calibration(fig)
+    for k in range(len(fig["functions"])):
+        pts = trace_curve(fig["image"], cal, click(fig, cal, k))
+        rms, worst, cov, visible = measures(fig, k, pts)
+        assert rms <= 1e-3 and worst <= 5e-3 and cov >= visible - 0.03, (k, rms, worst, cov, visible)
+        assert pts.complete, pts.report()
+
+
 def test_the_legend_box_gap_is_bridged_and_reported():
     """The middle curve is hidden by the box from where it enters (x = 8) to where it leaves (18):
     one gap, from the last point before the box to the first after it (within half a unit, the
@@ -106,6 +133,22 @@ def test_the_legend_box_gap_is_bridged_and_reported():
     assert "gap bridged from x = " in pts.report()
     for k in (0, 2):  # the curves clear of the box bridge nothing
         assert trace_curve(fig["image"], cal, click(fig, cal, k)).gaps == ()
+
+
+@pytest.mark.parametrize("x_click", [-8.0, 0.0, 3.0, 20.0, 30.0])
+def test_the_legend_box_is_bridged_wherever_the_curve_is_clicked(x_click):
+    """Clicked far from the box (x = 3: the walk towards it had under 200 points of its own to
+    predict the path, and beyond the box the curve and the box's corner were equally near the
+    prediction, 'ambiguous'), the search is repeated with the points of the other side: one gap,
+    x = 8 to 18 within half a unit, both ends at the frame, and the targets."""
+    fig = hard_case_figure("legend_box")
+    cal = calibration(fig)
+    seed = cal.to_pixels([x_click, float(fig["functions"][1](x_click))]) + np.array([1.2, -1.4])
+    pts = trace_curve(fig["image"], cal, seed)
+    (gap,) = pts.gaps
+    assert abs(gap.start_value[0] - 8.0) <= 0.5 and abs(gap.end_value[0] - 18.0) <= 0.5
+    rms, worst, cov, visible = measures(fig, 1, pts)
+    assert pts.complete and rms <= 1e-3 and worst <= 5e-3 and cov >= visible - 0.03, (rms, worst, cov, visible)
 
 
 def test_tangent_curves_each_keep_their_own_and_trace_curves_takes_one_seed_each():
