@@ -40,7 +40,7 @@ from __future__ import annotations
 import numpy as np
 from scipy import ndimage
 
-from .calibration import Calibration, ColorNotFoundError, DigitizeError, to_scaled_space, parse_color
+from .calibration import Calibration, ColorNotFoundError, DigitizeError, check_calibration, to_scaled_space, parse_color
 
 __all__ = ["coverage", "grid_lines", "remove_grid", "remove_text"]
 
@@ -214,6 +214,7 @@ def grid_lines(image, calibration, color="black", *, tolerance: float = 0.2, min
     >>> len([r for r, t in g["horizontal"] if top - 2 <= r <= bottom + 2]), len(g["vertical"])  # 40-100 % by 10; -10-40 °C by 10
     (7, 6)
     """
+    check_calibration(calibration)
     checked_share("min_fraction", min_fraction, "a share of the plot's extent")
     a = coverage(image, color, tolerance) if ink is None else ink
     H, W = a.shape
@@ -348,6 +349,7 @@ def remove_grid(image, calibration, color="black", *, tolerance: float = 0.2, mi
     >>> bool(grid.sum() > ink.sum() > 0)
     True
     """
+    check_calibration(calibration)
     a = coverage(image, color, tolerance)
     g = grid_lines(image, calibration, color, tolerance=tolerance, min_fraction=min_fraction, ink=a)
     return (a >= 0.5) & ~g["mask"], g["mask"]

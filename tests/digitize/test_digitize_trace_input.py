@@ -164,3 +164,14 @@ def test_trace_all_refuses_a_min_length_that_is_not_a_number(fig):
     image, cal, _ = fig
     with pytest.raises(DigitizeError, match=r"^min_length must lie in \(0, 1\] \(a number: a share of the plot width\), got '0.2'"):
         trace_all(image, cal, min_length="0.2")
+
+
+@pytest.mark.parametrize("fn", ["grid_lines", "remove_grid"])
+@pytest.mark.parametrize("bad", [None, "calibration", 3.0])
+def test_the_grid_functions_refuse_what_is_not_a_calibration(fn, bad):
+    """Issue 19, class 6: grid_lines and remove_grid raised AttributeError ('NoneType' object has
+    no attribute 'pixels') for a None calibration; they check it first, as the tracers do."""
+    from csfmini.digitize import grid
+
+    with pytest.raises(CalibrationError, match="calibration must be a Calibration"):
+        getattr(grid, fn)(np.ones((50, 60, 3)), bad)
