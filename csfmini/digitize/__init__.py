@@ -4,6 +4,7 @@ records and the export to curve files.
 Rooms: :mod:`~csfmini.digitize.calibration` (images, colours, the pixel-to-data mapping),
 :mod:`~csfmini.digitize.grid` (the ink, grid lines and text of a raster figure),
 :mod:`~csfmini.digitize.raster` (one-click tracing of black curves on black grids),
+:mod:`~csfmini.digitize.trace_io` (a trace's checked inputs, its result and stop report),
 :mod:`~csfmini.digitize.chart` (every curve of a raster chart, no clicks),
 :mod:`~csfmini.digitize.color` (tracing by colour),
 :mod:`~csfmini.digitize.pdf` (exact curves from vector PDFs; the page within its work limits and

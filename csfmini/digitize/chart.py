@@ -17,7 +17,8 @@ import numpy as np
 
 from .calibration import DigitizeError, parse_color
 from .grid import TraceView, background_color, checked_share, descreen, descreen_sigma, rgb_image, seed_color
-from .raster import TraceScene, TraceWarning, checked_calibration, checked_max_gap, ink_runs, trace_path, traced_curve, warn_stops
+from .raster import TraceScene, ink_runs, trace_path
+from .trace_io import TraceWarning, checked_calibration, checked_max_gap, traced_curve, warn_stops
 
 __all__ = ["trace_all"]
 
@@ -69,7 +70,7 @@ def _plot_box(scene: TraceScene, calibration) -> tuple[int, int, int, int]:
 def trace_all(image, calibration, *, colors=None, tolerance: float = 0.2, max_gap: int | None = None,
               min_fraction: float = 0.4, max_text: float | None = None, min_length: float = 0.15) -> list:
     """Every curve in the plot area, with no clicks: one
-    :class:`~csfmini.digitize.raster.TracedCurve` per curve, top to bottom.
+    :class:`~csfmini.digitize.trace_io.TracedCurve` per curve, top to bottom.
 
     The ink colours inside the plot are found from a colour histogram (or given as ``colors``);
     for each colour, once its grid lines and text are taken out, the runs of ink of one line
@@ -102,7 +103,7 @@ def trace_all(image, calibration, *, colors=None, tolerance: float = 0.2, max_ga
     -----
     TraceWarning
         For each curve whose trace stops short of the frame (see
-        :attr:`~csfmini.digitize.raster.TracedCurve.stops`).
+        :attr:`~csfmini.digitize.trace_io.TracedCurve.stops`).
 
     Examples
     --------

@@ -55,7 +55,8 @@ from .export import (CURVE_COLUMNS, MAX_JSON_BYTES, MAX_JSON_DEPTH, PHYSICAL_BOU
 from .pdf import digitization_from_pdf, pdf_figures, render_pdf_page
 from .chart import trace_all
 from .grid import coverage, grid_lines, remove_grid, remove_text
-from .raster import STOP_REASONS, TracedCurve, TraceGap, TraceStop, TraceWarning, line_width, trace_curve, trace_curves
+from .raster import line_width, trace_curve, trace_curves
+from .trace_io import STOP_REASONS, TracedCurve, TraceGap, TraceStop, TraceWarning
 from .synthetic import synthetic_figure
 
 __all__ = [

@@ -24,7 +24,7 @@ from csfmini.digitize import Calibration, DigitizeError, TraceWarning, load_imag
 from csfmini.digitize.calibration import AmbiguousCurveError
 from csfmini.digitize.chart import trace_all
 from csfmini.digitize.grid import seed_color
-from csfmini.digitize.raster import STOP_REASONS, TracedCurve
+from csfmini.digitize.trace_io import STOP_REASONS, TracedCurve
 from csfmini.digitize.synthetic import HARD_CASES, hard_case_figure
 from csfmini.errors import InvalidInputError
 
