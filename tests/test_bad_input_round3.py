@@ -498,3 +498,17 @@ def test_curve_file_byte_limit(tmp_path):
     with pytest.raises(csfmini.CurveDataError, match=rf"{MAX_FILE_BYTES + 1} bytes; a curve file may have at most "
                                                       rf"{MAX_FILE_BYTES} bytes \(16 MiB\)"):
         efficiency.compensation_coefficient(0.5, data_dir=folder)
+
+
+def test_motor_csv_row_after_a_quoted_newline_is_named_at_its_line(tmp_path):
+    """The motor CSV counted one line per row: a source cell with a line break (quoted) put every
+    later row's line one too early. Row 1 spans lines 2-3, row 2 (peak torque below rated) is line 4."""
+    from csfmini.sizing.motor_catalog import motor_catalog
+    df = motor_catalog().astype(str).iloc[:2].copy()
+    df.iloc[0, df.columns.get_loc("source")] = "a datasheet,\nsecond line"
+    df.iloc[1, df.columns.get_loc("peak_torque_Nm")] = "0.001"
+    path = tmp_path / "motors.csv"
+    df.to_csv(path, index=False)
+    assert path.read_text(encoding="utf-8").count("\n") == 4
+    with pytest.raises(csfmini.OutOfRangeError, match=r"motors.csv' line 4 \(.*\): peak_torque_Nm must be >= rated_torque_Nm"):
+        motor_catalog(path)

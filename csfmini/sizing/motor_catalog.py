@@ -56,9 +56,21 @@ def _default(name: str) -> Path:
     return data_dir() / "motors" / name
 
 
-def _read_csv(path, what: str) -> tuple[pd.DataFrame, dict[str, list[str]], Path, int]:
+def _row_lines(lines: list[str], first: int) -> list[int]:
+    """The file line (1-based) where each CSV record of ``lines`` starts, ``lines[0]`` being line
+    ``first``: a quoted field running over a line break keeps the next line in its record."""
+    starts, quoted = [], False
+    for k, line in enumerate(lines, first):
+        if not quoted:
+            starts.append(k)
+        quoted ^= line.count('"') % 2 == 1
+    return starts
+
+
+def _read_csv(path, what: str) -> tuple[pd.DataFrame, dict[str, list[str]], Path, list[int]]:
     """The rows of a CSV as text (nothing converted), its ``# key: value`` header, its path and the
-    file line of the first row (1-based, as an editor counts)."""
+    file line where each row starts (1-based, as an editor counts; a quoted line break inside a row
+    is counted)."""
     p = Path(path)
     if not p.is_file():
         raise InvalidInputError(f"path: no {what} CSV at {str(p)!r}")
@@ -74,7 +86,9 @@ def _read_csv(path, what: str) -> tuple[pd.DataFrame, dict[str, list[str]], Path
         raise InvalidInputError(f"path: {what} CSV {str(p)!r} has no column header line")
     df = pd.read_csv(io.StringIO(body), dtype=str, keep_default_na=False, skip_blank_lines=False)
     df.columns = [str(c).strip() for c in df.columns]
-    return df, meta, p, n + 2
+    at = _row_lines(lines[n:], n + 1)[1:]  # after the header
+    at += [at[-1] + 1 if at else n + 2] * max(0, len(df) - len(at))
+    return df, meta, p, at
 
 
 def _missing_columns(df: pd.DataFrame, required: tuple[str, ...], p: Path, what: str) -> None:
@@ -84,7 +98,7 @@ def _missing_columns(df: pd.DataFrame, required: tuple[str, ...], p: Path, what:
                                 f"a {what} CSV needs the columns {', '.join(required)}")
 
 
-def _numbers(df: pd.DataFrame, columns, p: Path, first_line: int, what: str) -> None:
+def _numbers(df: pd.DataFrame, columns, p: Path, at: list[int], what: str) -> None:
     """Convert ``columns`` (name, unit, sign) in place, refusing empty, non-numeric, non-finite and
     wrongly signed cells by file, line, column and value."""
     for col, unit, sign in columns:
@@ -92,7 +106,7 @@ def _numbers(df: pd.DataFrame, columns, p: Path, first_line: int, what: str) -> 
         values = pd.to_numeric(text, errors="coerce")
         for i in range(len(df)):
             v = values.iloc[i]
-            where = f"{what} CSV {str(p)!r} line {first_line + i}, {col}"
+            where = f"{what} CSV {str(p)!r} line {at[i]}, {col}"
             if text.iloc[i] == "":
                 raise InvalidInputError(f"{where} is empty (NaN); give a number [{unit}]")
             if not math.isfinite(v):
@@ -135,23 +149,23 @@ def motor_catalog(path=None) -> pd.DataFrame:
     >>> cat.loc[cat.model == "SGMAH-A3A", ["rated_torque_Nm", "peak_torque_Nm", "max_speed_rpm"]].values.tolist()
     [[0.0955, 0.286, 5000.0]]
     """
-    df, meta, p, first = _read_csv(_default("motors.csv") if path is None else path, "motor")
+    df, meta, p, at = _read_csv(_default("motors.csv") if path is None else path, "motor")
     _missing_columns(df, MOTOR_COLUMNS, p, "motor")
     for col in _TEXT:
         df[col] = df[col].str.strip()
-    _numbers(df, _NUMERIC, p, first, "motor")
+    _numbers(df, _NUMERIC, p, at, "motor")
     for col in ("model", "source"):
         empty = df.index[df[col] == ""]
         if len(empty):
-            raise InvalidInputError(f"motor CSV {str(p)!r} line {first + int(empty[0])}, {col} is empty; "
+            raise InvalidInputError(f"motor CSV {str(p)!r} line {at[int(empty[0])]}, {col} is empty; "
                                     f"every motor needs a {col}")
     twice = df.model[df.model.duplicated()]
     if len(twice):
         i = int(twice.index[0])
-        raise InvalidInputError(f"motor CSV {str(p)!r} line {first + i}, model {df.model[i]!r} is given twice; "
+        raise InvalidInputError(f"motor CSV {str(p)!r} line {at[i]}, model {df.model[i]!r} is given twice; "
                                 f"a model names one row")
     for i in range(len(df)):
-        where = f"motor CSV {str(p)!r} line {first + i} ({df.model[i]})"
+        where = f"motor CSV {str(p)!r} line {at[i]} ({df.model[i]})"
         if df.peak_torque_Nm[i] < df.rated_torque_Nm[i]:
             raise OutOfRangeError(f"{where}: peak_torque_Nm must be >= rated_torque_Nm "
                                   f"({df.rated_torque_Nm[i]:g} N·m), got {df.peak_torque_Nm[i]:g} N·m")
@@ -282,17 +296,17 @@ def motor_envelope(model: str, path=None) -> pd.DataFrame:
     >>> env[env.zone == "intermittent"][["speed_rpm", "torque_Nm", "basis"]].values.tolist()
     [[0.0, 0.286, 'printed'], [3000.0, 0.286, 'estimated'], [5000.0, 0.0573, 'estimated']]
     """
-    df, meta, p, first = _read_csv(_default("envelopes.csv") if path is None else path, "envelope")
+    df, meta, p, at = _read_csv(_default("envelopes.csv") if path is None else path, "envelope")
     _missing_columns(df, ENVELOPE_COLUMNS, p, "envelope")
     for col in ("model", "zone", "basis"):
         df[col] = df[col].str.strip()
     _numbers(df, (("speed_rpm", "r/min", "nonnegative"), ("torque_Nm", "N·m", "nonnegative"),
-                  ("uncertainty_pct", "%", "nonnegative")), p, first, "envelope")
+                  ("uncertainty_pct", "%", "nonnegative")), p, at, "envelope")
     for col, valid in (("zone", _ZONES), ("basis", _BASES)):
         bad = df.index[~df[col].isin(valid)]
         if len(bad):
             i = int(bad[0])
-            raise InvalidInputError(f"envelope CSV {str(p)!r} line {first + i}, {col} must be one of "
+            raise InvalidInputError(f"envelope CSV {str(p)!r} line {at[i]}, {col} must be one of "
                                     f"{', '.join(valid)}, got {df[col][i]!r}")
     rows = df[df.model == model]
     if rows.empty:
@@ -302,7 +316,7 @@ def motor_envelope(model: str, path=None) -> pd.DataFrame:
         speeds = rows.speed_rpm[rows.zone == zone]
         if len(speeds) and not (speeds.diff().dropna() > 0).all():
             i = int(speeds.index[1:][(speeds.diff().dropna() <= 0).to_numpy()][0])
-            raise OutOfRangeError(f"envelope CSV {str(p)!r} line {first + i}, speed_rpm of the {zone} zone of "
+            raise OutOfRangeError(f"envelope CSV {str(p)!r} line {at[i]}, speed_rpm of the {zone} zone of "
                                   f"{model} must rise from point to point, got {rows.speed_rpm[i]:g} r/min")
     out = rows[list(ENVELOPE_COLUMNS[1:])].reset_index(drop=True)
     out.attrs["source"] = meta
