@@ -395,7 +395,9 @@ def main(argv: list[str] | None = None) -> int:
     """
     args = _parser().parse_args(argv)
     with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
+        warnings.simplefilter("ignore")  # a library's DeprecationWarning or FutureWarning is not the user's concern
+        warnings.simplefilter("always", RuntimeWarning)  # numpy: overflow, invalid value
+        warnings.simplefilter("always", UserWarning)  # csfmini's own (FrettingWarning)
         try:
             if args.command == "verify":
                 status = _verify(args)
@@ -416,15 +418,13 @@ def _one_line(text: str) -> str:
 
 def _notes(caught) -> list[str]:
     """One line per distinct warning caught during a run: numpy's RuntimeWarnings say the inputs
-    reach the limits of double precision."""
+    reach the limits of double precision (only RuntimeWarnings and UserWarnings are recorded)."""
     notes = []
     for w in caught:
         text = _one_line(w.message)
         if issubclass(w.category, RuntimeWarning):
             text = (f"a numerical warning while computing ({text}): some inputs are too large or too small for "
                     "double precision; check their magnitudes")
-        elif not issubclass(w.category, UserWarning):
-            text = f"{w.category.__name__}: {text}"
         if text not in notes:
             notes.append(text)
     return notes

@@ -380,3 +380,14 @@ def test_huge_toml_refused_before_it_is_read(tmp_path, capsys):
     assert main(["select", str(path)]) == 2
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "a TOML duty file may have at most 10485760 bytes (10 MiB)" in err
+
+
+def test_fretting_warning_is_one_note_line(tmp_path, capsys):
+    """The documented FrettingWarning (half angle below 5°, catalog p. 14) reaches the user as one
+    note line, not Python's two-line warning format."""
+    path = tmp_path / "fret.toml"
+    path.write_text("radial_arm = 0.02\n[[phases]]\ntorque = 2.0\nspeed = 30\nduration = 1.0\nradial_load = 50\n"
+                    "[oscillation]\noscillations_per_minute = 10\nhalf_angle = 2\n", encoding="utf-8")
+    assert main(["select", str(path), "--format", "csv"]) == 0
+    err = capsys.readouterr().err.splitlines()
+    assert len(err) == 1 and err[0].startswith("csfmini: note: half_angle 2° is below 5°")
