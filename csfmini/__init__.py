@@ -15,6 +15,8 @@ from .errors import (
     DutyCycleError,
     InvalidCodeError,
     InvalidInputError,
+    MaskedDutyCycleError,
+    MaskedInputError,
     ModelRequiredError,
     OutOfRangeError,
 )
@@ -50,7 +52,7 @@ __version__ = "0.1.0"
 __all__ = [
     "units", "data_dir", "errata", "source", "table", "table_names",
     "CatalogError", "CurveDataError", "CurveUnavailableError", "DutyCycleError", "InvalidCodeError", "InvalidInputError",
-    "ModelRequiredError", "OutOfRangeError",
+    "MaskedInputError", "MaskedDutyCycleError", "ModelRequiredError", "OutOfRangeError",
     "MODELS", "RATIOS", "SIZES", "Gear", "InputBearing", "OutputBearing", "Stiffness", "gear", "gears",
     "average_load_torque", "average_output_speed", "momentary_torque_count", "wave_generator_life",
     "lost_motion", "position_error", "natural_frequency", "torque_for_angle", "torsion_angle",

@@ -334,6 +334,10 @@ def _print(ranked: pd.DataFrame, duty: DutyCycle, opts: SelectionOptions, fmt: s
         with pd.option_context("display.width", 250, "display.max_columns", None, "display.max_rows", None):
             print(repr(duty))
             print(shown.to_string(index=False))
+    if "efficiency_note" in ranked and opts.ambient_temperature is not None:  # why a variant's efficiency is NaN
+        noted = ranked[ranked["efficiency_note"].astype(str) != ""]
+        for note, group in noted.groupby("efficiency_note", sort=False):
+            print(f"efficiency not computed for {', '.join(group['code'])}: {note}")
     for name, why in ranked.attrs.get("not_checked", {}).items():
         hint = "; on the command line --temperature or --efficiency" if "temperature" in why else ""
         print(f"{name}: {why}{hint}")

@@ -196,7 +196,7 @@ class Gear:
         35000.0
         """
         lives = _indexed("rated_life", "series", "life_basis")
-        if (SERIES.name, life_basis) not in lives.index:
+        if isinstance(life_basis, (np.ndarray, list, tuple, dict, set)) or (SERIES.name, life_basis) not in lives.index:
             raise CatalogError(f"life_basis {life_basis!r} is not in the catalog; valid: 'L10', 'L50'")
         return float(lives.loc[(SERIES.name, life_basis), "rated_life_h"])
 

@@ -391,3 +391,16 @@ def test_fretting_warning_is_one_note_line(tmp_path, capsys):
     assert main(["select", str(path), "--format", "csv"]) == 0
     err = capsys.readouterr().err.splitlines()
     assert len(err) == 1 and err[0].startswith("csfmini: note: half_angle 2° is below 5°")
+
+
+def test_the_table_says_why_an_efficiency_is_not_computed(capsys):
+    """Issue 19, class 3: the table view hid efficiency_note, so a variant whose efficiency was NaN
+    (its input speed above the curves' 3500 r/min) showed an empty cell and no reason. The pick and
+    place example's 60 r/min output speed is 6000 r/min on ratio 100: one line per (size, ratio)
+    names its variants and the curves' range; ratio 50 (3000 r/min) is computed."""
+    example = Path(__file__).resolve().parents[1] / "examples" / "pick_and_place.toml"
+    main(["select", str(example), "--temperature", "20"])
+    out = capsys.readouterr().out
+    line = next(x for x in out.splitlines() if x.startswith("efficiency not computed for CSF-8-100-1U"))
+    assert "CSF-8-100-2XH-F, CSF-8-100-2XH-J:" in line and "must lie in [500, 3500], got 6000.0" in line
+    assert "efficiency not computed for CSF-8-50" not in out

@@ -558,10 +558,26 @@ def _check_structure(name, path, columns, line_no):
 _PARSERS = {name: _parse_csv(name) for name in CURVE_NAMES}
 
 
+class _HugeInteger(Exception):
+    """An integer token of provenance.json too long to be a number of provenance."""
+
+
+def _provenance_int(token: str) -> int:
+    if len(token.lstrip("-")) > 309:  # beyond the float range (and Python's 4300-digit conversion limit)
+        raise _HugeInteger(token)
+    return int(token)
+
+
 def _parse_provenance(data: bytes, path: Path) -> dict:
     text = _decode(data, path)
     try:
-        prov = json.loads(text)
+        prov = json.loads(text, parse_int=_provenance_int)
+    except _HugeInteger as exc:
+        token = str(exc)
+        line = text.count("\n", 0, max(text.find(token), 0)) + 1
+        raise CurveDataError(f"{path}, line {line}: an integer of {len(token.lstrip('-'))} digits, beyond the float "
+                             "range; provenance.json holds one JSON object: curve name -> object of provenance "
+                             "fields") from None
     except json.JSONDecodeError as exc:
         raise CurveDataError(f"{path}, line {exc.lineno}: not valid JSON ({exc.msg}); provenance.json holds one "
                              "JSON object: curve name -> object of provenance fields") from None

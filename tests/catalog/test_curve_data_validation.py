@@ -135,6 +135,9 @@ def test_extra_columns_and_bom_are_accepted(tmp_path):
     ('{\n "efficiency": {\n  "source": 3\n }\n}', r"provenance.json, line 2: efficiency.source is 3; it must be a string"),
     ('{\n "efficiency": {"source": "digitized",}\n}', r"provenance.json, line 2: not valid JSON"),
     ("[" * 100_000 + "]" * 100_000, r"provenance.json: nested too deeply|provenance.json, line 1: holds a JSON list"),
+    # issue 19, class 6: Python's int() refused 5000 digits with a bare ValueError naming no file
+    ('{\n "efficiency": {\n  "source": "digitized", "n": ' + "9" * 5000 + "}\n}",
+     r"provenance.json, line 3: an integer of 5000 digits, beyond the float range"),
 ])
 def test_bad_provenance(tmp_path, text, match):
     _write(tmp_path, "efficiency", [EFF_HEADER, *_efficiency_rows()])
