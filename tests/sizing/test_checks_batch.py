@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from csfmini import DutyBatch, DutyCycle
-from csfmini.errors import DutyCycleError
+from csfmini.errors import DutyCycleError, OutOfRangeError
 
 
 # one duty of two phases at 30 r/min for 1 s each; the load of phase 2 (or its moment) overflows
@@ -37,3 +37,13 @@ def test_large_finite_loads_are_kept():
     b = DutyBatch.from_arrays([[1.0, 1.0]], [[30.0, 30.0]], [[1.0, 1.0]], radial_load=[[1.0, 1e90]], radial_arm=1e200)
     assert b.radial_load[0, 1] == 1e90 and np.isfinite(b.radial_load).all()
     DutyCycle([1.0, 1.0], [30.0, 30.0], [1.0, 1.0], radial_load=[1.0, 1e90], radial_arm=1e200)
+
+
+def test_a_service_factor_that_overflows_a_speed_is_refused_by_name():
+    """A speed of 1.2e308 r/min times a service factor of 1.5 is not a float: it became inf
+    silently and the checks then reported a wrong reason (an average load torque of 0)."""
+    batch = DutyBatch.from_arrays([[1e-3, 1e-3]], [[1.2e308, 10.0]], [[1.0, 1.0]])
+    with pytest.raises(OutOfRangeError, match=r"service factor 1.5 times a phase's speed overflows"):
+        batch.scaled(1.5)
+
+    np.testing.assert_array_equal(DutyBatch.from_arrays([[2.0]], [[10.0]], [[1.0]]).scaled(1.5).speed, [[15.0]])

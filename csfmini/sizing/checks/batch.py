@@ -11,7 +11,7 @@ import numpy as np
 
 from ..._validate import as_array
 from ...catalog.variants import variant_arrays
-from ...errors import DutyCycleError, InvalidInputError
+from ...errors import DutyCycleError, InvalidInputError, OutOfRangeError
 from ...formulas.bearing import LIFE_EXPONENT
 from ..duty import DutyCycle
 
@@ -282,11 +282,18 @@ class DutyBatch:
         factor = float(arr)
         if factor == 1.0:
             return self
-        mom = self.momentary.copy()
-        mom[:, :2] *= factor
-        acc = None if self.acceleration is None else self.acceleration * factor
-        peaks = None if self.peak_speed is None else self.peak_speed * factor
-        return DutyBatch(self.torque * factor, self.speed * factor, self.duration, self.radial_load, self.axial_load,
+        with np.errstate(over="ignore", invalid="ignore"):
+            mom = self.momentary.copy()
+            mom[:, :2] *= factor
+            acc = None if self.acceleration is None else self.acceleration * factor
+            peaks = None if self.peak_speed is None else self.peak_speed * factor
+            torque, speed = self.torque * factor, self.speed * factor
+        for what, arr in (("torque", torque), ("speed", speed), ("momentary torque or speed", mom[:, :2]),
+                          ("acceleration", acc), ("peak speed", peaks)):
+            if arr is not None and np.isinf(arr).any():  # the batch's own values are finite: an inf is an overflow
+                raise OutOfRangeError(f"the service factor {factor:g} times a phase's {what} overflows (is not a finite "
+                                      "float): give the torques and speeds of a real machine")
+        return DutyBatch(torque, speed, self.duration, self.radial_load, self.axial_load,
                          self.radial_arm, self.axial_arm, self.has_loads, mom, self.oscillation, acc, self.input_loads,
                          peaks)
 
