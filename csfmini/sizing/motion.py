@@ -15,6 +15,7 @@ phases. This module imports the base and :mod:`~csfmini.sizing.motion_pieces`.
 from __future__ import annotations
 
 import math
+import threading
 from typing import Any
 
 import numpy as np
@@ -28,6 +29,7 @@ __all__ = ["MotionError", "MotionProfile", "SHAPES"]
 
 SHAPES = ("trapezoid", "s-curve")
 _SAMPLES_PER_PIECE = 50  #: points per analytic piece in the profile's time/position/... arrays
+_JOIN_LOCK = threading.Lock()  #: guards the shared piece lists of joined profiles
 _LARGEST = 1e12  #: the largest move angle [rad] and time [s] taken (30,000 years; beyond it sums overflow)
 
 
@@ -85,7 +87,7 @@ class MotionProfile:
             if not isinstance(pc, (JerkPiece, SampledPiece)):
                 raise MotionError(f"pieces[{k}] must be a JerkPiece or a SampledPiece, got {type(pc).__name__}: "
                                   "build a profile with MotionProfile.point_to_point or MotionProfile.from_samples")
-        self._pieces = pieces
+        self._store, self._count, self._tuple = list(pieces), len(pieces), pieces
         self.start = as_scalar("start", start, "s")
         self._arrays: tuple[np.ndarray, ...] | None = None
         self._max_speed = max_speed  # known when joined: the larger of the two; else computed when asked
@@ -94,7 +96,9 @@ class MotionProfile:
     def pieces(self) -> tuple:
         """The profile's pieces (:class:`~csfmini.sizing.motion_pieces.JerkPiece`,
         :class:`~csfmini.sizing.motion_pieces.SampledPiece`), each timed from its own start."""
-        return self._pieces
+        if self._tuple is None:
+            self._tuple = tuple(self._store[:self._count])
+        return self._tuple
 
     # -- constructors ------------------------------------------------------------------------
     @classmethod
@@ -286,21 +290,29 @@ class MotionProfile:
         """
         if not isinstance(other, MotionProfile):
             return NotImplemented
-        p_end, v_end, _ = self._pieces[-1].end()
-        first = other._pieces[0]
+        last = self._store[self._count - 1]
+        p_end, v_end, _ = last.end()
+        first = other._store[0]
         p0 = first.position if isinstance(first, JerkPiece) else float(first.position[0])
         v0 = first.velocity if isinstance(first, JerkPiece) else float(first.velocity[0])
         top = max(self.max_speed, other.max_speed)  # exact, and kept: joining n moves costs O(n)
         scale = max(top, 1e-9)
         # a sampled end's velocity is a finite difference: allow 0.1 % of the top speed there
-        sampled = isinstance(self._pieces[-1], SampledPiece) or isinstance(first, SampledPiece)
+        sampled = isinstance(last, SampledPiece) or isinstance(first, SampledPiece)
         if abs(v0 - v_end) > (1e-3 if sampled else 1e-6) * scale + 1e-9:
             raise MotionError(
                 f"the velocity jumps at the joint of the motions, from {v_end:g} to {v0:g} rad/s: "
                 "a step in velocity needs an infinite torque; join motions that end and start at one speed"
             )
         joined = MotionProfile.__new__(MotionProfile)  # both are checked profiles: no need to check the pieces again
-        joined._pieces = self._pieces + tuple(pc.shifted(p_end - p0) for pc in other._pieces)
+        shifted = [pc.shifted(p_end - p0) for pc in other._store[:other._count]]
+        with _JOIN_LOCK:  # profiles share one list of pieces where one extends another: joining n moves is O(n)
+            if len(self._store) == self._count:  # nothing was appended after this profile's pieces: extend in place
+                store = self._store
+            else:  # another profile extended this one's list: copy the pieces that are this profile's
+                store = self._store[:self._count]
+            store.extend(shifted)
+            joined._store, joined._count, joined._tuple = store, len(store), None
         joined.start, joined._arrays, joined._max_speed = self.start, None, top
         return joined
 
@@ -309,8 +321,9 @@ class MotionProfile:
         if self._arrays is None:
             ts, xs, vs, as_ = [], [], [], []
             t0 = self.start
-            last = len(self._pieces) - 1
-            for k, pc in enumerate(self._pieces):
+            pieces = self.pieces
+            last = len(pieces) - 1
+            for k, pc in enumerate(pieces):
                 if isinstance(pc, JerkPiece):
                     tau = np.linspace(0.0, pc.duration, _SAMPLES_PER_PIECE + 1)
                     th, om, al = pc.at(tau)
@@ -349,13 +362,13 @@ class MotionProfile:
     @property
     def duration(self) -> float:
         """Length of the motion [s]."""
-        return float(sum(pc.duration for pc in self._pieces))
+        return float(sum(pc.duration for pc in self.pieces))
 
     @property
     def max_speed(self) -> float:
         """Largest |velocity| of the motion [rad/s], exact: from the pieces, not their samples."""
         if self._max_speed is None:
-            self._max_speed = max(piece_peak_speed(pc) for pc in self._pieces)
+            self._max_speed = max(piece_peak_speed(pc) for pc in self.pieces)
         return self._max_speed
 
     def to_frame(self) -> pd.DataFrame:
@@ -419,5 +432,5 @@ class MotionProfile:
         return fig
 
     def __repr__(self) -> str:
-        return (f"<MotionProfile {len(self._pieces)} pieces, {self.duration:.4g} s, "
+        return (f"<MotionProfile {self._count} pieces, {self.duration:.4g} s, "
                 f"travel {float(np.ptp(self.position)):.4g} rad, max speed {self.max_speed:.4g} rad/s>")

@@ -435,3 +435,20 @@ def test_return_move_must_be_a_boolean(flag):
     """Issue 19, class 2: return_move="no" added a return move (any string is truthy)."""
     with pytest.raises(MotionError, match="return_move must be True or False"):
         MotionProfile.point_to_point(1.0, 0.3, return_move=flag)
+
+
+def test_profiles_that_share_pieces_stay_what_they_were():
+    """Joining extends a shared list of pieces in place where nothing was appended after the left
+    profile (so joining n moves is O(n)); a profile joined twice, or joined and then used, keeps
+    its own pieces: a + b and a + c differ, and a is still a."""
+    a = MotionProfile.point_to_point(1.0, 0.3)
+    b = MotionProfile.point_to_point(-1.0, 0.3, dwell=0.1)
+    c = MotionProfile.point_to_point(0.5, 0.2)
+    ab, ac = a + b, a + c
+    assert len(a.pieces) == 3 and a.duration == pytest.approx(0.3)
+    assert len(ab.pieces) == 7 and ab.duration == pytest.approx(0.7)
+    assert len(ac.pieces) == 6 and ac.duration == pytest.approx(0.5)
+    assert ac.pieces[3:] == tuple(pc.shifted(1.0) for pc in c.pieces)
+    abc = ab + c  # extends ab's list in place
+    assert ab.pieces[-1].name == "dwell" and len(ab.pieces) == 7 and len(abc.pieces) == 10
+    assert (a + a).duration == pytest.approx(0.6) and len(a.pieces) == 3
