@@ -13,7 +13,7 @@ import numpy as np
 
 from csfmini.sizing.motion import MotionProfile
 from csfmini.sizing.motion_phases import phases_from_motion
-from csfmini.sizing.motor import motor_figures
+from csfmini.sizing.motor_torque import motor_figures
 from csfmini.catalog.variants import variant_table
 
 from run import median_time
