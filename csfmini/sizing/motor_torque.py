@@ -475,13 +475,16 @@ def motor_figures(size, ratio, gear_inertia, torque, speed, duration, accelerati
     # duty stay bounded in memory; each variant's figures are its own row, and the sums and peaks of
     # blocks of phases combine (_combined), so blocks change no figure (a sum over blocks of phases may
     # differ from one sum over all in the last bit)
-    pair = np.unique(np.stack([size, ratio]), axis=1, return_inverse=True)[1].ravel() if V else np.zeros(0, int)
-    models = int(np.bincount(pair).max()) if V else 1
-    per_block = max(1, BLOCK_ELEMENTS // max(len(n) * models, 1))
-    variant_blocks = ([np.flatnonzero((pair >= lo) & (pair < lo + per_block)) for lo in range(0, int(pair.max()) + 1, per_block)]
-                      if V else [np.zeros(0, dtype=np.intp)])
-    chunk = max(1, BLOCK_ELEMENTS // max(models * per_block, 1))
-    phase_blocks = [slice(lo, lo + chunk) for lo in range(0, max(len(n), 1), chunk)]
+    if V * len(n) <= BLOCK_ELEMENTS:  # one block (every short duty): no grouping to pay for
+        variant_blocks, phase_blocks = [np.arange(V)], [slice(None)]
+    else:
+        pair = np.unique(np.stack([size, ratio]), axis=1, return_inverse=True)[1].ravel()
+        models = int(np.bincount(pair).max())
+        per_block = max(1, BLOCK_ELEMENTS // max(len(n) * models, 1))
+        variant_blocks = [np.flatnonzero((pair >= lo) & (pair < lo + per_block))
+                          for lo in range(0, int(pair.max()) + 1, per_block)]
+        chunk = max(1, BLOCK_ELEMENTS // max(models * per_block, 1))
+        phase_blocks = [slice(lo, lo + chunk) for lo in range(0, len(n), chunk)]
     out: dict[str, Any] = {}
     notes = [""] * V
     for idx in variant_blocks:
