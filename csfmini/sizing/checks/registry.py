@@ -153,7 +153,9 @@ class Quantities:
         return row
 
     def flag(self, x) -> np.ndarray:
-        return np.asarray(x, dtype=bool).reshape(self.D, 1)
+        """A (D, 1) bool column: one flag per duty, or one flag (a scalar) for every duty."""
+        arr = np.asarray(x, dtype=bool)
+        return np.full((self.D, 1), bool(arr)) if arr.ndim == 0 else arr.reshape(self.D, 1)
 
     @staticmethod
     def scalar(x) -> np.ndarray:
