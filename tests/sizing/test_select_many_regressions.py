@@ -54,3 +54,50 @@ def test_motor_axial_load_of_a_batch_of_three_duties():
         alone = select(DutyCycle([torque], [10.0], [1.0]), max_motor_axial_load=12.0).set_index("code")
         assert math.isclose(alone.loc["CSF-11-50-2XH-F", "motor_axial_load_margin"],
                             res.margin("motor_axial_load")[d, col], rel_tol=1e-12)
+
+
+MOTOR = Motor(0.05, 0.15, 6000, 1e-6, name="regression")
+
+
+def test_each_duty_knows_its_own_accelerations_in_a_batch():
+    """A steady duty's motor torque is checked even when another duty of the batch has typed
+    phases of changing speed (select_many and select disagreed: one duty of unknown accelerations
+    left the motor torque checks of the whole batch "not checked").
+
+    Duty 0: 1 N·m at 10 r/min for 2 × 1 s, one speed, so no acceleration: the inertia torque is 0.
+    With a fixed efficiency η = 0.5, CSF-8-100-1U (R = 100): motor torque = |T| / (R η) =
+    1 / (100 × 0.5) = 0.02 N·m in both phases, RMS and peak 0.02 N·m; rated 0.05 N·m gives the
+    RMS margin 0.05 / 0.02 - 1 = 1.5, peak 0.15 N·m the peak margin 0.15 / 0.02 - 1 = 6.5.
+    Duty 1: 10 then 20 r/min typed without accelerations: its inertia torque is unknown, the
+    motor torque checks do not apply to it (NaN), as select() says of it alone.
+    """
+    batch = DutyBatch.from_arrays([[1.0, 1.0], [1.0, 1.0]], [[10.0, 10.0], [10.0, 20.0]], [[1.0, 1.0], [1.0, 1.0]])
+    res = select_many(batch, motor=MOTOR, efficiency=0.5)
+    col = _column(res, "CSF-8-100-1U")
+    assert math.isclose(res.margin("motor_rms_torque")[0, col], 1.5, rel_tol=1e-12)
+    assert math.isclose(res.margin("motor_peak_torque")[0, col], 6.5, rel_tol=1e-12)
+    assert np.isnan(res.margin("motor_rms_torque")[1]).all() and np.isnan(res.margin("motor_peak_torque")[1]).all()
+    for d in range(2):
+        alone = select(DutyCycle(batch.torque[d], batch.speed[d], batch.duration[d]), motor=MOTOR, efficiency=0.5)
+        by_code = dict(zip(alone["code"], alone["passes"]))
+        assert [by_code[c] for c in res.codes] == res.passes[d].tolist()
+
+
+def test_a_typed_duty_stacked_with_a_motion_duty_keeps_its_accelerations_unknown():
+    """DutyBatch.from_duties of a duty with accelerations and a typed duty without: the typed
+    duty's accelerations are unknown (a NaN row), not 0, so its motor torque checks do not apply,
+    as select() says of it alone (with 0 its inertia torque was silently left out and checked).
+
+    Duty 0 gives α = (1, 0) rad/s² for its two phases; duty 1 is typed at 10 then 20 r/min.
+    """
+    ramp = DutyCycle([1.0, 1.0], [10.0, 20.0], [1.0, 1.0], acceleration=[1.0, 0.0])
+    typed = DutyCycle([1.0, 1.0], [10.0, 20.0], [1.0, 1.0])
+    batch = DutyBatch.from_duties([ramp, typed])
+    assert batch.acceleration[0].tolist() == [1.0, 0.0] and np.isnan(batch.acceleration[1]).all()
+    res = select_many(batch, motor=MOTOR, efficiency=0.5)
+    assert np.isnan(res.margin("motor_rms_torque")[1]).all()
+    assert np.isfinite(res.margin("motor_rms_torque")[0]).all()
+    for d, duty in enumerate((ramp, typed)):
+        alone = select(duty, motor=MOTOR, efficiency=0.5)
+        margins = dict(zip(alone["code"], alone["motor_rms_torque_margin"].astype(float)))
+        np.testing.assert_allclose([margins[c] for c in res.codes], res.margin("motor_rms_torque")[d], rtol=1e-12)

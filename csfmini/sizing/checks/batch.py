@@ -88,8 +88,9 @@ class DutyBatch:
     oscillation : numpy.ndarray
         (D, 2): oscillations per minute, half angle [degrees]; NaN where none.
     acceleration : numpy.ndarray or None
-        (D, P) output acceleration [rad/s²] where a duty knows it (from a motion; 0 for the others),
-        None where no duty of the batch does.
+        (D, P) output acceleration [rad/s²] where a duty knows it (from a motion; 0 in its padding
+        phases), NaN rows for the others (unknown is not 0: the inertia torque of a duty of changing
+        speeds would be left out), None where no duty of the batch knows it.
     input_loads : numpy.ndarray or None
         (D, 2): the largest radial and the largest axial load on the 1U input shaft [N], NaN
         rows where a duty gives none; None where no duty of the batch does.
@@ -138,7 +139,8 @@ class DutyBatch:
                 raise InvalidInputError(f"duties[{i}] must be a DutyCycle, got {type(d).__name__}")
         D, P = len(duties), max(d.n_phases for d in duties)
         z = lambda: np.zeros((D, P))
-        T, n, t, Fr, Fa, acc = z(), z(), z(), z(), z(), z()
+        T, n, t, Fr, Fa = z(), z(), z(), z(), z()
+        acc = np.full((D, P), np.nan)
         Lr, La = np.zeros(D), np.zeros(D)
         has = np.zeros(D, bool)
         mom = np.full((D, 6), np.nan)
@@ -158,6 +160,7 @@ class DutyBatch:
             has[i] = d.has_bearing_loads
             a = d.acceleration
             if a is not None:
+                acc[i] = 0.0
                 acc[i, :k] = a
             if d.momentary:
                 m = d.momentary

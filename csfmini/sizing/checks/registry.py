@@ -213,19 +213,21 @@ class Quantities:
         a ramp's top speed (average + |α|·t/2) where the duty knows its accelerations, the typed
         speed otherwise (an assumption: :attr:`peak_speed_assumed`)."""
         b = self.batch
-        top = np.abs(b.speed) if b.acceleration is None else phase_peak_speed_kernel(b.speed, b.duration, b.acceleration)
+        top = np.abs(b.speed)
+        if b.acceleration is not None:  # NaN rows: a duty of the batch that does not know its accelerations
+            own = np.isfinite(b.acceleration)
+            top = np.where(own, phase_peak_speed_kernel(b.speed, b.duration, np.where(own, b.acceleration, 0.0)), top)
         typed = getattr(b, "peak_speed", None)
         return top if typed is None else np.where(np.isfinite(typed), np.maximum(np.abs(typed), top), top)
 
     @functools.cached_property
     def peak_speed_assumed(self) -> bool:
         """True where some moving phase's peak speed is neither typed nor derivable from its
-        acceleration: its typed (average) speed is taken as its peak."""
+        acceleration: its typed (average) speed is taken as its peak. A duty whose accelerations
+        are known (its own, or one steady speed) derives its peaks."""
         b = self.batch
-        if self.accelerations is not None:  # known, or one steady speed: the peaks follow
-            return False
         typed = getattr(b, "peak_speed", None)
-        moving = (b.duration > 0) & (b.speed != 0)
+        moving = (b.duration > 0) & (b.speed != 0) & ~self.acceleration_known[:, None]
         known = np.zeros_like(moving) if typed is None else np.isfinite(typed)
         return bool((moving & ~known).any())
 
@@ -288,28 +290,41 @@ class Quantities:
         return o.motor.inertia if o.motor is not None else o.motor_inertia
 
     @functools.cached_property
-    def accelerations(self) -> np.ndarray | None:
-        """(D, P) output accelerations [rad/s²]: the duty's own, or 0 where every phase that lasts
-        turns at one speed (no speed change, so none to derive); None where they are unknown
-        (typed phases of different speeds without ``acceleration``): the inertia torque
-        (J_motor + J_gear)·R·α cannot be computed and the motor torque checks are not checked."""
+    def acceleration_known(self) -> np.ndarray:
+        """(D,) bool, per duty: its accelerations are its own (a motion's: a finite row of
+        ``DutyBatch.acceleration``), or 0 because every phase that lasts turns at one speed (no
+        speed change, so none to derive). Unknown: typed phases of different speeds without
+        ``acceleration``. Each duty on its own, as :func:`~csfmini.select` sees it alone: one
+        duty's changing speeds say nothing about another's."""
         b = self.batch
-        if b.acceleration is not None:
-            return b.acceleration
         live = b.duration > 0
         first = b.speed[np.arange(len(b.speed)), live.argmax(axis=1)][:, None]  # each duty's first lasting phase
         steady = np.all((b.speed == first) | ~live, axis=1)
-        return np.zeros_like(b.speed) if steady.all() else None
+        own = np.zeros(self.D, bool) if b.acceleration is None else np.isfinite(b.acceleration).all(axis=1)
+        return own | steady
+
+    @functools.cached_property
+    def accelerations(self) -> np.ndarray | None:
+        """(D, P) output accelerations [rad/s²] (:attr:`acceleration_known`): the duty's own, or 0
+        for a steady duty; NaN rows for a duty whose accelerations are unknown (its inertia torque
+        (J_motor + J_gear)·R·α cannot be computed and its motor torque checks are not checked);
+        None where no duty of the batch knows them."""
+        b, known = self.batch, self.acceleration_known
+        if not known.any():
+            return None
+        own = np.zeros_like(b.speed) if b.acceleration is None else np.where(np.isfinite(b.acceleration), b.acceleration, 0.0)
+        return np.where(known[:, None], own, np.nan)
 
     @functools.cached_property
     def motor_reason(self) -> str | None:
-        """Why the motor torque checks are not checked (None: they are)."""
+        """Why the motor torque checks are not checked (None: they are), for every duty (no
+        temperature) or for those whose accelerations are unknown (:attr:`acceleration_known`)."""
         o = self.options
         if o.motor is None:
             return None
         if o.ambient_temperature is None and o.efficiency is None:
             return NO_TEMPERATURE
-        if self.accelerations is None:
+        if not self.acceleration_known.all():
             return NO_ACCELERATION
         return None
 
@@ -325,9 +340,9 @@ class Quantities:
             return None
         rms = np.full((self.D, self.V), np.nan)
         peak, top = np.full_like(rms, np.nan), np.full_like(rms, np.nan)
-        accelerations = self.accelerations
+        accelerations, known = self.accelerations, self.acceleration_known
         for i in range(self.D):
-            acc = None if accelerations is None else accelerations[i]
+            acc = accelerations[i] if known[i] else None
             fig = _torque.motor_figures(self.spec["size"], self.spec["ratio"], self.spec["moment_of_inertia"], b.torque[i],
                                        b.speed[i], b.duration[i], acc, motor_inertia=self.rotor_inertia,
                                        efficiency=o.efficiency,  # with a fixed efficiency the temperature is unused
@@ -465,8 +480,9 @@ def _motor_torque(figure: str, rating: str):
             return NOT_APPLICABLE
         if q.motor is None:  # no temperature: the limit stands, the value is not computed
             return NAN, q.scalar(getattr(q.options.motor, rating)), NO
-        # without the accelerations the value lacks the inertia torque: shown, not checked
-        return q.motor[figure], q.scalar(getattr(q.options.motor, rating)), (NO if q.motor_reason else YES)
+        # a duty without its accelerations lacks the inertia torque: shown, not checked (each duty on its own)
+        checked = YES if q.motor_reason is None else q.flag(q.acceleration_known)
+        return q.motor[figure], q.scalar(getattr(q.options.motor, rating)), checked
     return compute
 
 
