@@ -1363,6 +1363,11 @@ def option_overrides(draw, allow_bad=True):
     over = {k: draw(OPTION_VALUES[k][0]) for k in keys}
     if over.get("min_natural_frequency") is not None and over.get("load_inertia") is None:
         over["load_inertia"] = draw(num(1e-6, 0.1))  # it needs a load inertia (refused without)
+    motor = over.get("motor")
+    if not allow_bad and motor is not None and over.get("motor_inertia") not in (None, 0.0, motor.inertia):
+        # valid options give the rotor inertia once: a Motor with another motor_inertia is refused by
+        # SelectionOptions (issue 20, defect 9; test_selection_options draws the contradiction and checks that)
+        over["motor_inertia"] = draw(st.sampled_from([0.0, motor.inertia]))
     bad_keys = []
     if allow_bad and keys and draw(st.integers(0, 3)) == 0:
         k = draw(st.sampled_from(keys))

@@ -101,3 +101,15 @@ def test_a_typed_duty_stacked_with_a_motion_duty_keeps_its_accelerations_unknown
         alone = select(duty, motor=MOTOR, efficiency=0.5)
         margins = dict(zip(alone["code"], alone["motor_rms_torque_margin"].astype(float)))
         np.testing.assert_allclose([margins[c] for c in res.codes], res.margin("motor_rms_torque")[d], rtol=1e-12)
+
+
+def test_a_rotor_inertia_given_twice_differently_is_refused_by_select_many():
+    """The fuzz oracle's mistake, not the library's: select_many(motor=M, motor_inertia=J) with
+    J ∉ {0, M.inertia} gives the rotor inertia twice, differently; it is refused naming both
+    (issue 20, defect 9), whatever the batch. J = 0 (the default) and J = M.inertia agree with M.
+    """
+    with pytest.raises(InvalidInputError, match=r"motor_inertia 5\.3e-06 kg·m² contradicts the motor's inertia 1e-06"):
+        select_many(THREE, motor=MOTOR, motor_inertia=5.3e-6)
+    a = select_many(THREE, motor=MOTOR, motor_inertia=0.0, load_inertia=0.004)
+    b = select_many(THREE, motor=MOTOR, motor_inertia=1e-6, load_inertia=0.004)
+    assert np.array_equal(a.passes, b.passes)
