@@ -1538,8 +1538,8 @@ def test_duty_batch_and_select_many(data):
     if refusable and all(fuzz_strategies.known_accept(csfmini.DutyBatch.from_arrays, kwargs[k]) for k in refusable):
         return
     assert not refusable, f"DutyBatch.from_arrays accepted {[(k, kwargs[k]) for k in refusable]}"
-    for k in ("momentary", "oscillation"):
-        if k in kwargs and mode == "bad" and _contains_refusable(kwargs[k], "1"):
+    for k in ("momentary", "oscillation"):  # None is their "not given" (above), not a bad value
+        if k in kwargs and kwargs[k] is not None and mode == "bad" and _contains_refusable(kwargs[k], "1"):
             raise AssertionError(f"from_arrays accepted {k}={kwargs[k]!r}")
     over, bad_keys = data.draw(option_overrides(allow_bad=False))
     res = call(csfmini.select_many, batch, allow=DOCUMENTED_WARNINGS, **over)
