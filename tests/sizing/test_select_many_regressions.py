@@ -113,3 +113,17 @@ def test_a_rotor_inertia_given_twice_differently_is_refused_by_select_many():
     a = select_many(THREE, motor=MOTOR, motor_inertia=0.0, load_inertia=0.004)
     b = select_many(THREE, motor=MOTOR, motor_inertia=1e-6, load_inertia=0.004)
     assert np.array_equal(a.passes, b.passes)
+
+
+@pytest.mark.parametrize("momentary", [np.zeros((0, 3)), [[8.0, 60.0, 0.05]] * 3, np.ones((3, 4))])
+def test_momentary_rows_that_do_not_fit_the_batch_are_refused_by_name(momentary):
+    """DutyBatch.from_arrays of D = 2 duties with a momentary array of 0 or 3 rows (it raised a
+    bare ValueError "could not broadcast input array from shape (0,3) into shape (2,3)"): the
+    rows must be one per duty (2) or one for all (1), as for ``oscillation``; the error names the
+    argument, the shape given and D. One row (1, 3) is given to both duties.
+    """
+    args = ([[1.0], [2.0]], [[10.0], [10.0]], [[1.0], [1.0]])
+    with pytest.raises(InvalidInputError, match=r"momentary must have .* one row per duty cycle .* got shape \(\d, \d\) for D = 2"):
+        DutyBatch.from_arrays(*args, momentary=momentary)
+    one = DutyBatch.from_arrays(*args, momentary=[[8.0, 60.0, 0.05]])
+    assert one.momentary[:, :3].tolist() == [[8.0, 60.0, 0.05]] * 2

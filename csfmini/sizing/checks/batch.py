@@ -192,8 +192,8 @@ class DutyBatch:
         radial_arm, axial_arm : array_like, optional
             (D,) or scalar [m], >= 0; required with the matching load.
         momentary : array_like, optional
-            (D, 3) or (D, 4): torque [N·m], output speed [r/min] (nonzero), duration [s] (> 0),
-            occurrences (> 0).
+            (D, 3) or (D, 4) (or one row for every duty): torque [N·m], output speed [r/min]
+            (nonzero), duration [s] (> 0), occurrences (> 0).
         oscillation : array_like, optional
             (D, 2): oscillations per minute (> 0), half angle [degrees] (0 < φ <= 180); needs loads.
 
@@ -244,8 +244,10 @@ class DutyBatch:
         mom = np.full((D, 6), np.nan)
         if momentary is not None:
             m = np.atleast_2d(as_array("momentary", momentary, "1"))
-            if m.ndim != 2 or m.shape[-1] not in (3, 4):
-                raise InvalidInputError(f"momentary must have 3 or 4 columns (torque, speed, duration[, occurrences]), got shape {m.shape}")
+            if m.ndim != 2 or m.shape[-1] not in (3, 4) or m.shape[0] not in (1, D):
+                raise InvalidInputError(f"momentary must have 3 or 4 columns (torque, speed, duration[, occurrences]) and "
+                                        f"one row per duty cycle (or one row for all), shape (D, 3), (D, 4), (1, 3) or "
+                                        f"(1, 4); got shape {m.shape} for D = {D}")
             mom[:, : m.shape[-1]] = m
             mom[:, 4:] = 0.0
             as_array("momentary duration", mom[:, 2], "s", "positive")
