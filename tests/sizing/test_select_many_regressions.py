@@ -127,3 +127,20 @@ def test_momentary_rows_that_do_not_fit_the_batch_are_refused_by_name(momentary)
         DutyBatch.from_arrays(*args, momentary=momentary)
     one = DutyBatch.from_arrays(*args, momentary=[[8.0, 60.0, 0.05]])
     assert one.momentary[:, :3].tolist() == [[8.0, 60.0, 0.05]] * 2
+
+
+# Left for the owner of csfmini/_validate.py (this branch does not edit it): relative_margin
+# divides by a signed zero. The fix is np.divide(limit, value + 0.0) there (x + 0.0 == x for every
+# x but -0.0, which becomes +0.0), one line for Gear.check_input_shaft and every check's margin.
+@pytest.mark.xfail(strict=True, reason="relative_margin: limit / -0.0 is -inf (csfmini/_validate.py)")
+def test_a_zero_input_shaft_load_written_minus_zero_holds():
+    """A radial load of -0.0 N on the 1U input shaft is no load (the validation accepts it as
+    >= 0): its margin is +inf and it holds, as at +0.0 (relative_margin's docstring: "+inf for
+    an upper limit at a zero value"). Gear.check_input_shaft(-0.0, 0.0) gave margin -inf, holds False, and
+    select() of a duty with input_radial_load=-0.0 failed every 1U variant's input_shaft_load
+    check (test_gear_input_shaft draws -0.0 among its edge numbers).
+    """
+    out = csfmini.gear("CSF-8-100-1U").check_input_shaft(-0.0, 0.0)
+    assert out["margin"] == math.inf and out["holds"]
+    ranked = select(DutyCycle([1.0], [10.0], [1.0], input_radial_load=-0.0, input_axial_load=1.0))
+    assert ranked.loc[ranked["model"] == "1U", "input_shaft_load_ok"].all()
