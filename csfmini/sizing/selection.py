@@ -555,7 +555,8 @@ class BatchSelection:
     failed_checks : numpy.ndarray
         (D, V) number of failing checks.
     min_margin : numpy.ndarray
-        (D, V) the smallest margin of the applicable checks.
+        (D, V) the smallest margin of the applicable checks, NaN where one of them has none (a
+        NaN value: it governs), as :func:`select`'s ``min_margin``.
     """
 
     codes: np.ndarray

@@ -129,6 +129,25 @@ def test_momentary_rows_that_do_not_fit_the_batch_are_refused_by_name(momentary)
     assert one.momentary[:, :3].tolist() == [[8.0, 60.0, 0.05]] * 2
 
 
+def test_min_margin_is_nan_where_an_applicable_check_has_no_margin_as_in_select():
+    """select_many's min_margin is select's: NaN where a check that applies has no margin.
+
+    1 N·m at 36 r/min, CSF-8-100-1U, a motor and 20 °C: the input speed is 36 × 100 = 3600 r/min,
+    above the efficiency curves' 3500 r/min (p. 15-16), so the motor torque is NaN; the check
+    applies (a motor and a temperature are given), its NaN margin fails and governs: select's
+    min_margin is NaN. select_many gave the smallest of the other margins instead (a finite number
+    for a variant that cannot be judged).
+    """
+    duty = DutyCycle([1.0], [36.0], [1.0])
+    alone = select(duty, motor=MOTOR, ambient_temperature=20.0).set_index("code")
+    res = select_many([duty], motor=MOTOR, ambient_temperature=20.0)
+    col = _column(res, "CSF-8-100-1U")
+    assert np.isnan(alone.loc["CSF-8-100-1U", "motor_rms_torque_value"]) and np.isnan(alone.loc["CSF-8-100-1U", "min_margin"])
+    assert np.isnan(res.min_margin[0, col]) and not res.passes[0, col]
+    mine = dict(zip(res.codes, res.min_margin[0]))
+    for code, m in alone["min_margin"].items():  # every variant, NaN or not
+        assert (np.isnan(m) and np.isnan(mine[code])) or math.isclose(m, mine[code], rel_tol=1e-12), code
+
 # Left for the owner of csfmini/_validate.py (this branch does not edit it): relative_margin
 # divides by a signed zero. The fix is np.divide(limit, value + 0.0) there (x + 0.0 == x for every
 # x but -0.0, which becomes +0.0), one line for Gear.check_input_shaft and every check's margin.

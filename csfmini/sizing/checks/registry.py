@@ -787,6 +787,9 @@ def holds(m: np.ndarray, applicable) -> np.ndarray:
 def reduce(results: dict, shape: tuple[int, int]):
     """passes, number of failed checks and the smallest margin, streaming over the checks.
 
+    The smallest margin is :func:`~csfmini.select`'s ``min_margin``: NaN where an applicable
+    check has no margin (a NaN value governs) or where no check applies.
+
     Parameters
     ----------
     results : dict
@@ -805,7 +808,8 @@ def reduce(results: dict, shape: tuple[int, int]):
     """
     passes = np.ones(shape, bool)
     fails = np.zeros(shape, np.int16)
-    min_margin = np.full(shape, np.nan)
+    low = np.full(shape, np.inf)  # the smallest applicable margin, an applicable NaN margin as -inf
+    seen = np.zeros(shape, bool)
     for c in CHECKS:
         value, limit, applicable = results[c.name]
         if not np.any(applicable):
@@ -814,8 +818,10 @@ def reduce(results: dict, shape: tuple[int, int]):
         failed = ~holds(m, applicable)
         passes &= ~failed
         fails += failed
-        np.fmin(min_margin, np.where(applicable, m, np.nan), out=min_margin)
-    return passes, fails, min_margin
+        np.minimum(low, np.where(applicable, np.where(np.isnan(m), -np.inf, m), np.inf), out=low)
+        seen |= np.asarray(applicable, dtype=bool)
+    # as select's min_margin: NaN where a margin that applies is not a number (it governs) or none applies
+    return passes, fails, np.where(seen & (low > -np.inf), low, np.nan)
 
 
 def check_table() -> str:
