@@ -1363,6 +1363,11 @@ def option_overrides(draw, allow_bad=True):
     over = {k: draw(OPTION_VALUES[k][0]) for k in keys}
     if over.get("min_natural_frequency") is not None and over.get("load_inertia") is None:
         over["load_inertia"] = draw(num(1e-6, 0.1))  # it needs a load inertia (refused without)
+    motor = over.get("motor")
+    if not allow_bad and motor is not None and over.get("motor_inertia") not in (None, 0.0, motor.inertia):
+        # valid options give the rotor inertia once: a Motor with another motor_inertia is refused by
+        # SelectionOptions (issue 20, defect 9; test_selection_options draws the contradiction and checks that)
+        over["motor_inertia"] = draw(st.sampled_from([0.0, motor.inertia]))
     bad_keys = []
     if allow_bad and keys and draw(st.integers(0, 3)) == 0:
         k = draw(st.sampled_from(keys))
@@ -1533,8 +1538,8 @@ def test_duty_batch_and_select_many(data):
     if refusable and all(fuzz_strategies.known_accept(csfmini.DutyBatch.from_arrays, kwargs[k]) for k in refusable):
         return
     assert not refusable, f"DutyBatch.from_arrays accepted {[(k, kwargs[k]) for k in refusable]}"
-    for k in ("momentary", "oscillation"):
-        if k in kwargs and mode == "bad" and _contains_refusable(kwargs[k], "1"):
+    for k in ("momentary", "oscillation"):  # None is their "not given" (above), not a bad value
+        if k in kwargs and kwargs[k] is not None and mode == "bad" and _contains_refusable(kwargs[k], "1"):
             raise AssertionError(f"from_arrays accepted {k}={kwargs[k]!r}")
     over, bad_keys = data.draw(option_overrides(allow_bad=False))
     res = call(csfmini.select_many, batch, allow=DOCUMENTED_WARNINGS, **over)

@@ -88,8 +88,9 @@ class DutyBatch:
     oscillation : numpy.ndarray
         (D, 2): oscillations per minute, half angle [degrees]; NaN where none.
     acceleration : numpy.ndarray or None
-        (D, P) output acceleration [rad/s²] where a duty knows it (from a motion; 0 for the others),
-        None where no duty of the batch does.
+        (D, P) output acceleration [rad/s²] where a duty knows it (from a motion; 0 in its padding
+        phases), NaN rows for the others (unknown is not 0: the inertia torque of a duty of changing
+        speeds would be left out), None where no duty of the batch knows it.
     input_loads : numpy.ndarray or None
         (D, 2): the largest radial and the largest axial load on the 1U input shaft [N], NaN
         rows where a duty gives none; None where no duty of the batch does.
@@ -138,7 +139,8 @@ class DutyBatch:
                 raise InvalidInputError(f"duties[{i}] must be a DutyCycle, got {type(d).__name__}")
         D, P = len(duties), max(d.n_phases for d in duties)
         z = lambda: np.zeros((D, P))
-        T, n, t, Fr, Fa, acc = z(), z(), z(), z(), z(), z()
+        T, n, t, Fr, Fa = z(), z(), z(), z(), z()
+        acc = np.full((D, P), np.nan)
         Lr, La = np.zeros(D), np.zeros(D)
         has = np.zeros(D, bool)
         mom = np.full((D, 6), np.nan)
@@ -158,6 +160,7 @@ class DutyBatch:
             has[i] = d.has_bearing_loads
             a = d.acceleration
             if a is not None:
+                acc[i] = 0.0
                 acc[i, :k] = a
             if d.momentary:
                 m = d.momentary
@@ -189,8 +192,8 @@ class DutyBatch:
         radial_arm, axial_arm : array_like, optional
             (D,) or scalar [m], >= 0; required with the matching load.
         momentary : array_like, optional
-            (D, 3) or (D, 4): torque [N·m], output speed [r/min] (nonzero), duration [s] (> 0),
-            occurrences (> 0).
+            (D, 3) or (D, 4) (or one row for every duty): torque [N·m], output speed [r/min]
+            (nonzero), duration [s] (> 0), occurrences (> 0).
         oscillation : array_like, optional
             (D, 2): oscillations per minute (> 0), half angle [degrees] (0 < φ <= 180); needs loads.
 
@@ -241,8 +244,10 @@ class DutyBatch:
         mom = np.full((D, 6), np.nan)
         if momentary is not None:
             m = np.atleast_2d(as_array("momentary", momentary, "1"))
-            if m.ndim != 2 or m.shape[-1] not in (3, 4):
-                raise InvalidInputError(f"momentary must have 3 or 4 columns (torque, speed, duration[, occurrences]), got shape {m.shape}")
+            if m.ndim != 2 or m.shape[-1] not in (3, 4) or m.shape[0] not in (1, D):
+                raise InvalidInputError(f"momentary must have 3 or 4 columns (torque, speed, duration[, occurrences]) and "
+                                        f"one row per duty cycle (or one row for all), shape (D, 3), (D, 4), (1, 3) or "
+                                        f"(1, 4); got shape {m.shape} for D = {D}")
             mom[:, : m.shape[-1]] = m
             mom[:, 4:] = 0.0
             as_array("momentary duration", mom[:, 2], "s", "positive")
