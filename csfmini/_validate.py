@@ -171,13 +171,16 @@ def phase_arrays(**arrays: np.ndarray) -> list[np.ndarray]:
 def relative_margin(value, limit, upper: bool = True):
     """The margin of a value against a limit, csfmini's one definition (unvalidated, vectorized):
     ``limit / value - 1`` for an upper limit, ``value / limit - 1`` for a lower one. >= 0 holds;
-    +inf for an upper limit at a zero value, NaN where either is NaN.
+    +inf for an upper limit at a zero value (-0.0 too: a load written -0.0 is a zero load, not a
+    margin of -inf), NaN where either is NaN.
 
     >>> float(relative_margin(12.0, 11.0)), float(relative_margin(12.0, 10.0, upper=False))
     (-0.08333333333333337, 0.19999999999999996)
+    >>> float(relative_margin(-0.0, 11.0))
+    inf
     """
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-        return (np.divide(limit, value) if upper else np.divide(value, limit)) - 1.0
+        return (np.divide(limit, np.add(value, 0.0)) if upper else np.divide(np.add(value, 0.0), limit)) - 1.0
 
 
 def in_range(name: str, arr: np.ndarray, unit: str, low: float, high: float) -> np.ndarray:

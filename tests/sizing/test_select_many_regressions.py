@@ -148,10 +148,8 @@ def test_min_margin_is_nan_where_an_applicable_check_has_no_margin_as_in_select(
     for code, m in alone["min_margin"].items():  # every variant, NaN or not
         assert (np.isnan(m) and np.isnan(mine[code])) or math.isclose(m, mine[code], rel_tol=1e-12), code
 
-# Left for the owner of csfmini/_validate.py (this branch does not edit it): relative_margin
-# divides by a signed zero. The fix is np.divide(limit, value + 0.0) there (x + 0.0 == x for every
-# x but -0.0, which becomes +0.0), one line for Gear.check_input_shaft and every check's margin.
-@pytest.mark.xfail(strict=True, reason="relative_margin: limit / -0.0 is -inf (csfmini/_validate.py)")
+# relative_margin divided by a signed zero; it now takes value + 0.0 (x + 0.0 == x for every x but
+# -0.0, which becomes +0.0): one line for Gear.check_input_shaft and every check's margin.
 def test_a_zero_input_shaft_load_written_minus_zero_holds():
     """A radial load of -0.0 N on the 1U input shaft is no load (the validation accepts it as
     >= 0): its margin is +inf and it holds, as at +0.0 (relative_margin's docstring: "+inf for
