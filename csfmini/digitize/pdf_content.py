@@ -49,15 +49,18 @@ def open_pdf(path):
     import pdfplumber
     from pdfminer.pdfdocument import PDFEncryptionError, PDFPasswordIncorrect
 
+    stream = open(p, "rb")  # ours, so that it is closed whatever pdfminer raises (pdfplumber closes it on some kinds only)
     try:
-        pdf = pdfplumber.open(p)
+        pdf = pdfplumber.PDF(stream, path=p, stream_is_external=False)  # pdf.close() closes the stream
         _ = len(pdf.pages)
     except (PDFPasswordIncorrect, PDFEncryptionError) as exc:
-        raise PdfError(f"{str(p)!r} is an encrypted PDF ({type(exc).__name__}); decrypt it first (e.g. qpdf --decrypt)") from None
-    except Exception as exc:  # pdfminer raises many kinds on damaged files: never show its traceback
+        stream.close()
+        raise PdfError(f"{str(p)!r} is an encrypted PDF ({type(exc).__name__}); decrypt it first (e.g. qpdf --decrypt)") from exc
+    except Exception as exc:  # pdfminer raises many kinds on damaged files: a PdfError, the library's as its cause
+        stream.close()
         if "encrypt" in str(exc).lower() or "password" in str(exc).lower():
-            raise PdfError(f"{str(p)!r} is an encrypted PDF; decrypt it first (e.g. qpdf --decrypt)") from None
-        raise PdfError(f"{str(p)!r} cannot be read as a PDF: {type(exc).__name__}: {exc}") from None
+            raise PdfError(f"{str(p)!r} is an encrypted PDF; decrypt it first (e.g. qpdf --decrypt)") from exc
+        raise PdfError(f"{str(p)!r} cannot be read as a PDF: {type(exc).__name__}: {exc}") from exc
     return pdf
 
 
@@ -74,7 +77,7 @@ def read_page(pdf, page: int, path, layout: bool = True):
     except PdfError:
         raise
     except Exception as exc:  # noqa: BLE001 - pdfminer raises many kinds on damaged content
-        raise PdfError(f"{where} cannot be read: {type(exc).__name__}: {exc}") from None
+        raise PdfError(f"{where} cannot be read: {type(exc).__name__}: {exc}") from exc
     return pg
 
 

@@ -71,10 +71,8 @@ def _damaged(good, kind: str) -> bytes:
                                   "non-number MediaBox", "MediaBox of two numbers", "unknown stream filter",
                                   "Type0 font without descendants", "CID font with text widths", "Type3 font with a broken matrix"])
 @pytest.mark.parametrize("reader", list(READERS))
-# pdfplumber.open leaves the file open when pdfminer fails with anything but its PdfminerException
-# (a MalformedPDFException, an IndexError), and so does open_pdf when counting the pages fails: the
-# handle is collected below, inside this test, so its ResourceWarning cannot land in another test
-@pytest.mark.filterwarnings("ignore::ResourceWarning", "ignore::pytest.PytestUnraisableExceptionWarning")
+# open_pdf opens the file itself and closes it whatever pdfminer raises (pdfplumber.open closed it
+# on its PdfminerException only): a handle left open would be a ResourceWarning, an error here
 def test_damaged_pdfs_raise_a_pdf_error_naming_the_file(good, tmp_path, kind, reader):
     path = tmp_path / "damaged.pdf"
     path.write_bytes(_damaged(good, kind))
@@ -85,7 +83,7 @@ def test_damaged_pdfs_raise_a_pdf_error_naming_the_file(good, tmp_path, kind, re
     except DigitizeError:
         pass  # read, but without a chart: named as such (NoChartError), not a library's exception
     # anything else (pdfminer's PSEOF, a TypeError from its font code, pdfium's PdfiumError) fails the test
-    gc.collect()
+    gc.collect()  # a file left open would warn here, inside this test
 
 
 def test_a_library_error_while_pdfplumber_lays_out_the_page_keeps_it_as_cause(good, monkeypatch):
@@ -166,3 +164,15 @@ def test_pdfminer_repair_warnings_stay_off_stderr(good, tmp_path):
     assert stderr("pdf_figures(sys.argv[1])") == ""
     # the same read without csfmini's NullHandler: the file does make pdfminer warn
     assert "FontBBox" in stderr("logging.getLogger('pdfminer').handlers.clear(); pdf_figures(sys.argv[1])")
+
+
+def test_open_pdf_keeps_the_library_error_as_its_cause(tmp_path):
+    """open_pdf's PdfError names the file and keeps what pdfminer raised as __cause__ (it was
+    raised from None), for whoever debugs a damaged file."""
+    from csfmini.digitize.pdf_content import open_pdf
+
+    path = tmp_path / "broken.pdf"
+    path.write_bytes(b"%PDF-1.4\n1 0 obj << /Type /Catalog >> garbage")
+    with pytest.raises(PdfError, match="broken.pdf") as info:
+        open_pdf(path)
+    assert info.value.__cause__ is not None
