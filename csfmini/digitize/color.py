@@ -7,8 +7,9 @@ from __future__ import annotations
 import numpy as np
 from scipy import ndimage
 
-from .calibration import AmbiguousCurveError, Calibration, CalibrationError, ColorNotFoundError, DigitizeError, parse_color
+from .calibration import AmbiguousCurveError, Calibration, ColorNotFoundError, DigitizeError, parse_color
 from .grid import checked_share, checked_whole, real_number
+from .trace_io import checked_calibration
 
 __all__ = ["find_curves", "trace_color"]
 
@@ -165,9 +166,7 @@ def trace_color(image, color, calibration: Calibration, tolerance: float = 0.15,
     >>> bool(abs(points[:, 1] - fig["functions"][0](points[:, 0])).max() < 0.3)  # % efficiency
     True
     """
-    if not isinstance(calibration, Calibration):
-        raise CalibrationError(f"trace_color: calibration must be a Calibration (Calibration.from_points(pixels, values)), "
-                               f"got {type(calibration).__name__} {calibration!r:.60}")
+    checked_calibration(calibration, "trace_color")
     min_pixels = checked_whole("min_pixels", min_pixels, 1, "pixels")
     max_gap = checked_whole("max_gap", max_gap, 0, "pixel columns")
     match, dist, tol, (ox, oy) = _color_mask(image, color, tolerance, mask, box)
@@ -182,8 +181,8 @@ def trace_color(image, color, calibration: Calibration, tolerance: float = 0.15,
         chain = chains[0]
     else:
         if not (real_number(component) and float(component).is_integer() and 0 <= component < len(chains)):
-            raise DigitizeError(f"component must lie in 0..{len(chains) - 1} (a whole number; {len(chains)} curves of this "
-                                f"colour), got {component!r}")
+            count = f"{len(chains)} curve{'s' if len(chains) > 1 else ''} of this colour"
+            raise DigitizeError(f"component must lie in 0..{len(chains) - 1} (a whole number; {count}), got {component!r}")
         chain = chains[int(component)]
     keep = np.isin(labels, [c["label"] for c in chain])
     weight = np.where(keep, 1.0 - dist / tol + 1e-3, 0.0)
