@@ -4,7 +4,7 @@ A :class:`~csfmini.sizing.motion.MotionProfile` is a sequence of pieces, each st
 0 of its own: a :class:`JerkPiece` (θ(τ) = p + v τ + a τ²/2 + j τ³/6, held exactly) or a
 :class:`SampledPiece` (a trajectory's samples with their numerical derivatives).
 :mod:`~csfmini.sizing.motion` builds and joins them; :mod:`~csfmini.sizing.motion_phases` turns
-them into duty phases. This module imports nothing of csfmini.
+them into duty phases. This module imports only the base (errors).
 
 >>> p = JerkPiece("accelerate", 0.1, 0.0, 0.0, 50.0, 0.0)
 >>> [round(x, 6) for x in p.end()]
@@ -13,9 +13,12 @@ them into duty phases. This module imports nothing of csfmini.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
+
+from ..errors import InvalidInputError
 
 __all__ = ["JerkPiece", "SampledPiece", "frozen_array", "jerk_polynomial", "piece_peak_speed"]
 
@@ -30,6 +33,11 @@ def jerk_polynomial(p, v, a, j, tau):
     return (p + tau * (v + tau * (a / 2 + tau * j / 6)), v + tau * (a + tau * j / 2), a + j * tau)
 
 
+def _refuse(what: str, value) -> None:
+    # a ValueError subclass of the base errors (the pieces module imports nothing of sizing)
+    raise InvalidInputError(f"{what}, got {value!r}")
+
+
 @dataclass(frozen=True)
 class JerkPiece:
     """A piece of a motion of constant jerk: θ(τ) = p + v τ + a τ²/2 + j τ³/6 for 0 <= τ <= duration."""
@@ -40,6 +48,18 @@ class JerkPiece:
     velocity: float
     acceleration: float
     jerk: float
+
+    def __post_init__(self):
+        # plain float checks, not the shared as_array: joining n moves builds O(n) pieces
+        if not isinstance(self.name, str):
+            _refuse("a JerkPiece's name must be text", self.name)
+        for field_name in ("duration", "position", "velocity", "acceleration", "jerk"):
+            x = getattr(self, field_name)
+            if isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, float, np.integer, np.floating)) \
+                    or not math.isfinite(x):
+                _refuse(f"a JerkPiece's {field_name} must be a finite real number [s, rad, rad/s, rad/s², rad/s³]", x)
+        if self.duration < 0:
+            _refuse("a JerkPiece's duration must be >= 0 [s]", self.duration)
 
     def at(self, tau):
         """(θ [rad], ω [rad/s], α [rad/s²]) at ``tau`` [s] from the piece's start."""
@@ -79,6 +99,18 @@ class SampledPiece:
     position: np.ndarray
     velocity: np.ndarray
     acceleration: np.ndarray
+
+    def __post_init__(self):
+        if not isinstance(self.name, str):
+            _refuse("a SampledPiece's name must be text", self.name)
+        arrays = [np.asarray(getattr(self, f)) for f in ("time", "position", "velocity", "acceleration")]
+        if any(a.ndim != 1 or a.dtype.kind != "f" for a in arrays) or len({len(a) for a in arrays}) != 1 \
+                or len(arrays[0]) < 2:
+            _refuse("a SampledPiece holds four 1-D float arrays of one length >= 2 (time [s], position [rad], "
+                    "velocity [rad/s], acceleration [rad/s²]); build it with MotionProfile.from_samples",
+                    [a.shape for a in arrays])
+        if not all(np.isfinite(a).all() for a in arrays) or (np.diff(arrays[0]) <= 0).any():
+            _refuse("a SampledPiece's arrays must be finite and its time strictly increasing [s]", self.name)
 
     @property
     def duration(self) -> float:

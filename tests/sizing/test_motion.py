@@ -452,3 +452,29 @@ def test_profiles_that_share_pieces_stay_what_they_were():
     abc = ab + c  # extends ab's list in place
     assert ab.pieces[-1].name == "dwell" and len(ab.pieces) == 7 and len(abc.pieces) == 10
     assert (a + a).duration == pytest.approx(0.6) and len(a.pieces) == 3
+
+
+@pytest.mark.parametrize("args", [("a", math.nan, 0, 0, 1, 0), ("a", -0.1, 0, 0, 1, 0), ("a", 0.1, 0, math.inf, 1, 0),
+                                  ("a", 0.1, "0", 0, 1, 0), ("a", 0.1, 0, 0, True, 0), (3, 0.1, 0, 0, 1, 0),
+                                  ("a", 0.1, 0, 0, 1, 1j)])
+def test_a_jerk_piece_of_bad_numbers_is_refused_by_name(args):
+    """JerkPiece is public (MotionProfile.pieces); one built by hand with NaN, a negative duration,
+    text, a boolean or a complex number is refused by name, not carried into the phases."""
+    from csfmini.errors import InvalidInputError
+    from csfmini.sizing.motion_pieces import JerkPiece
+
+    with pytest.raises(InvalidInputError, match="a JerkPiece's"):
+        JerkPiece(*args)
+
+
+def test_a_sampled_piece_of_bad_arrays_is_refused_by_name():
+    from csfmini.errors import InvalidInputError
+    from csfmini.sizing.motion_pieces import SampledPiece
+
+    t, x = np.array([0.0, 0.1, 0.2]), np.array([0.0, 0.1, 0.3])
+    with pytest.raises(InvalidInputError, match="four 1-D float arrays"):
+        SampledPiece("s", t, x, x[:2], x)
+    with pytest.raises(InvalidInputError, match="time strictly increasing"):
+        SampledPiece("s", t[::-1].copy(), x, x, x)
+    with pytest.raises(InvalidInputError, match="finite"):
+        SampledPiece("s", t, np.array([0.0, np.nan, 0.3]), x, x)
